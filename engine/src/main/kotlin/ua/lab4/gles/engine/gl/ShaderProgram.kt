@@ -1,0 +1,83 @@
+package ua.lab4.gles.engine.gl
+
+import ua.lab4.gles.engine.gl.GlConstants.GL_COMPILE_STATUS
+import ua.lab4.gles.engine.gl.GlConstants.GL_FRAGMENT_SHADER
+import ua.lab4.gles.engine.gl.GlConstants.GL_LINK_STATUS
+import ua.lab4.gles.engine.gl.GlConstants.GL_VERTEX_SHADER
+
+/**
+ * A linked GL program. Attribute and uniform locations are looked up ONCE, here, right after linking:
+ * a compile or link failure, an attribute that is not at its fixed location, or a uniform the code will set but
+ * the shader lacks (or optimised away) throws [GlException] with the file names and the driver's info log,
+ * instead of a silent -1 every frame. GL thread only; [close] deletes the program.
+ */
+class ShaderProgram(
+    private val gl: Gl,
+    vertex: ShaderSource,
+    fragment: ShaderSource,
+    /** Attribute name -> the location the shader declares with `layout(location = N)`. */
+    attributes: Map<String, Int>,
+    /** Every uniform the code sets on this program. */
+    uniforms: Collection<String>,
+) : AutoCloseable {
+    /** The GL program id. */
+    val id: Int
+    private val uniformLocations: Map<String, Int>
+    private val label = "$vertex + $fragment"
+
+    init {
+        val vs = compile(GL_VERTEX_SHADER, vertex)
+        val fs = try {
+            compile(GL_FRAGMENT_SHADER, fragment)
+        } catch (e: GlException) {
+            gl.glDeleteShader(vs)
+            throw e
+        }
+        id = gl.glCreateProgram()
+        gl.glAttachShader(id, vs)
+        gl.glAttachShader(id, fs)
+        gl.glLinkProgram(id)
+        gl.glDeleteShader(vs)
+        gl.glDeleteShader(fs)
+        try {
+            if (gl.glGetProgrami(id, GL_LINK_STATUS) == 0) {
+                throw GlException("$label did not link: ${gl.glGetProgramInfoLog(id).trim()}")
+            }
+            for ((name, expected) in attributes) {
+                val actual = gl.glGetAttribLocation(id, name)
+                if (actual != expected) {
+                    throw GlException("$label: attribute $name is at location $actual, expected $expected")
+                }
+            }
+            uniformLocations = uniforms.associateWith { name ->
+                gl.glGetUniformLocation(id, name).also {
+                    if (it < 0) throw GlException("$label: uniform $name is set by the code but not used by the shader")
+                }
+            }
+        } catch (e: GlException) {
+            gl.glDeleteProgram(id)
+            throw e
+        }
+    }
+
+    private fun compile(type: Int, source: ShaderSource): Int {
+        val shader = gl.glCreateShader(type)
+        gl.glShaderSource(shader, source.text)
+        gl.glCompileShader(shader)
+        if (gl.glGetShaderi(shader, GL_COMPILE_STATUS) == 0) {
+            val log = gl.glGetShaderInfoLog(shader).trim()
+            gl.glDeleteShader(shader)
+            throw GlException("$source did not compile: $log")
+        }
+        return shader
+    }
+
+    /** The location of [name], looked up at link time. Asking for a uniform not declared up front is a bug. */
+    fun uniform(name: String): Int =
+        uniformLocations[name] ?: throw IllegalArgumentException("$label: uniform $name was not declared up front")
+
+    /** Makes this program current. */
+    fun use() = gl.glUseProgram(id)
+
+    override fun close() = gl.glDeleteProgram(id)
+}

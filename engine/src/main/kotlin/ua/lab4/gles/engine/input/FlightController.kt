@@ -1,0 +1,38 @@
+package ua.lab4.gles.engine.input
+
+import ua.lab4.gles.engine.scene.FlightCamera
+
+/**
+ * Flies a [FlightCamera] with touch (mode Nine Cubes). Speeds are per full screen, so the same swipe does the same
+ * on every screen:
+ * - one finger, horizontal: turn right/left, [yawPerScreenWidth] degrees per screen width (drag right = turn right);
+ * - one finger, vertical: fly forward/back along the view direction, [distancePerScreenHeight] units per screen
+ *   height (drag up = forward);
+ * - two fingers, vertical: pitch, [pitchPerScreenHeight] degrees per screen height (drag up = nose up);
+ *   forward then flies along the new direction.
+ * Adding or lifting a finger never moves the camera. GL thread only.
+ */
+class FlightController(
+    val camera: FlightCamera,
+    private val yawPerScreenWidth: Float = 120f,
+    private val distancePerScreenHeight: Float = 10f,
+    private val pitchPerScreenHeight: Float = 90f,
+) {
+    private val tracker = DragTracker()
+
+    /** One touch sample (see [LightDragController.touch]); returns true when the camera moved. */
+    fun touch(x: Float, y: Float, pointerCount: Int, width: Int, height: Int): Boolean {
+        if (tracker.update(x, y, pointerCount) != DragTracker.Step.MOVED) return false
+        val w = width.coerceAtLeast(1).toFloat()
+        val h = height.coerceAtLeast(1).toFloat()
+        val dx = tracker.dx
+        val dy = tracker.dy
+        if (tracker.pointers == 1) {
+            camera.turn(dx / w * yawPerScreenWidth)
+            camera.move(-dy / h * distancePerScreenHeight)
+        } else {
+            camera.tilt(-dy / h * pitchPerScreenHeight)
+        }
+        return dx != 0f || dy != 0f
+    }
+}

@@ -1,0 +1,78 @@
+package ua.lab4.gles.engine.input
+
+import org.joml.Matrix4fc
+import org.joml.Vector3f
+
+/**
+ * Moves a point light with touch (modes Diffuse, Specular, Pyramid).
+ *
+ * - One finger: the light goes UNDER THE FINGER — the touch ray (through the inverse view-projection) is intersected
+ *   with the horizontal plane at the light's height. A finger that remains after a two-finger gesture drags the
+ *   light relatively from where it is, so lifting a finger never makes it jump.
+ * - Two fingers, vertical drag: the light's height changes by [heightPerScreen] units per full screen height
+ *   (drag up = higher), so the same swipe does the same on every screen.
+ * The light always stays inside [box]. Bad input (NaN, a ray parallel to the plane) leaves it where it is.
+ * GL thread only.
+ */
+class LightDragController(
+    /** The light position, changed in place. */
+    val light: Vector3f,
+    private val box: LightBox,
+    private val heightPerScreen: Float = DEFAULT_HEIGHT_PER_SCREEN,
+) {
+    private val tracker = DragTracker()
+    private val ray = ScreenRay()
+    private val hit = Vector3f()
+    private val offset = Vector3f()
+    private val before = Vector3f()
+
+    init {
+        box.clamp(light)
+    }
+
+    /**
+     * One touch sample: centroid ([x], [y]) in pixels (origin top-left) of the [pointerCount] fingers down after
+     * the event, for a [width] × [height] view seen through [viewProjection]. Returns true when the light moved.
+     */
+    @Suppress("LongParameterList")
+    fun touch(x: Float, y: Float, pointerCount: Int, width: Int, height: Int, viewProjection: Matrix4fc): Boolean {
+        val step = tracker.update(x, y, pointerCount)
+        before.set(light)
+        when {
+            step == DragTracker.Step.IGNORED || step == DragTracker.Step.ENDED -> return false
+            tracker.pointers == 1 && step == DragTracker.Step.STARTED -> {
+                if (tracker.previousPointers == 0) {
+                    offset.zero()
+                } else if (ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) {
+                    offset.set(light).sub(hit)
+                    return false
+                }
+                placeUnder(x, y, width, height, viewProjection)
+            }
+            tracker.pointers == 1 -> placeUnder(x, y, width, height, viewProjection)
+            step == DragTracker.Step.MOVED -> {
+                light.y -= tracker.dy / height.coerceAtLeast(1) * heightPerScreen
+                box.clamp(light)
+            }
+            else -> return false
+        }
+        return before != light
+    }
+
+    private fun placeUnder(x: Float, y: Float, width: Int, height: Int, viewProjection: Matrix4fc) {
+        if (ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) {
+            light.set(hit.x + offset.x, light.y, hit.z + offset.z)
+            box.clamp(light)
+        }
+    }
+
+    /** Sets the light (restoring saved state); non-finite values are ignored, the rest clamped into the box. */
+    fun set(x: Float, y: Float, z: Float) {
+        if (x.isFinite() && y.isFinite() && z.isFinite()) box.clamp(light.set(x, y, z))
+    }
+
+    companion object {
+        /** Units of height per full-screen vertical two-finger drag. */
+        const val DEFAULT_HEIGHT_PER_SCREEN = 3f
+    }
+}

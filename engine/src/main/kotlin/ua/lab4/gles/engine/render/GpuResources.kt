@@ -1,0 +1,43 @@
+package ua.lab4.gles.engine.render
+
+import ua.lab4.gles.engine.gl.Gl
+import ua.lab4.gles.engine.gl.Mesh
+import ua.lab4.gles.engine.lighting.LightingVariant
+import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.scene.Scene
+
+/**
+ * Every GL object of the app for ONE context: a [LitProgram] per lighting variant, the light-point program, and a
+ * [Mesh] per scene object of every mode (all small: switching modes uploads nothing). Built in onSurfaceCreated;
+ * after a context loss a new instance is built and the old one is dropped, not closed (its ids died with the
+ * context). GL thread only.
+ */
+class GpuResources(gl: Gl, scenes: Map<Mode, Scene>, highPrecision: Boolean) : AutoCloseable {
+    private val programs: Map<LightingVariant, LitProgram>
+    val point: PointProgram
+    private val meshes: Map<Mode, List<Mesh>>
+
+    init {
+        val built = mutableListOf<AutoCloseable>()
+        try {
+            programs = LightingVariant.entries.associateWith { LitProgram(gl, it, highPrecision).also(built::add) }
+            point = PointProgram(gl).also(built::add)
+            meshes = scenes.mapValues { (_, scene) -> scene.objects.map { Mesh(gl, it.vertices).also(built::add) } }
+        } catch (e: RuntimeException) {
+            built.asReversed().forEach { it.close() }
+            throw e
+        }
+    }
+
+    /** The program for [variant]. */
+    fun program(variant: LightingVariant): LitProgram = programs.getValue(variant)
+
+    /** The meshes of [mode]'s scene, in the order of its objects. */
+    fun meshes(mode: Mode): List<Mesh> = meshes.getValue(mode)
+
+    override fun close() {
+        meshes.values.forEach { list -> list.forEach { it.close() } }
+        point.close()
+        programs.values.forEach { it.close() }
+    }
+}

@@ -1,0 +1,90 @@
+package ua.lab4.gles.engine.render
+
+import ua.lab4.gles.engine.gl.Gl
+import ua.lab4.gles.engine.gl.GlConstants
+import ua.lab4.gles.engine.gl.GlException
+import ua.lab4.gles.engine.scene.LightingLab
+import ua.lab4.gles.engine.scene.Scene
+
+/**
+ * The one entry point both backends drive (GLSurfaceView.Renderer on Android, EGL/GLFW on the desktop):
+ * [onSurfaceCreated] builds every GL object (again after a context loss, never lazily in a draw call),
+ * [onSurfaceChanged] sets viewport and projection, [drawFrame] draws [lab]'s current scene at a time in seconds.
+ * Steady-state frames allocate nothing and make no glGet* calls. Front faces are clockwise (glFrontFace(GL_CW)),
+ * matching the mesh builder; back faces are culled.
+ * If the shaders fail to build, [failure] holds the message and frames are cleared to [ERROR_COLOR] instead of
+ * staying black. GL thread only.
+ */
+class LightingRenderer(
+    private val gl: Gl,
+    /** The state drawn; touch and mode changes go to it on the GL thread. */
+    val lab: LightingLab = LightingLab(),
+    /** highp in phong.frag (the tests use it); mediump otherwise, as shipped. */
+    private val highPrecision: Boolean = false,
+) {
+    private var gpu: GpuResources? = null
+
+    /** Why the GL objects could not be built, or null when all is well. */
+    var failure: String? = null
+        private set
+
+    /** Builds every GL object for a new context (first start or after a context loss). */
+    fun onSurfaceCreated() {
+        gpu = null
+        failure = null
+        gpu = try {
+            GpuResources(gl, lab.scenes, highPrecision)
+        } catch (e: GlException) {
+            failure = e.message ?: e.toString()
+            null
+        }
+        gl.glEnable(GlConstants.GL_DEPTH_TEST)
+        gl.glDepthFunc(GlConstants.GL_LESS)
+        gl.glEnable(GlConstants.GL_CULL_FACE)
+        gl.glCullFace(GlConstants.GL_BACK)
+        gl.glFrontFace(GlConstants.GL_CW)
+    }
+
+    /** The surface is now [width] × [height] pixels. */
+    fun onSurfaceChanged(width: Int, height: Int) {
+        gl.glViewport(0, 0, width.coerceAtLeast(1), height.coerceAtLeast(1))
+        lab.resize(width, height)
+    }
+
+    /** Draws one frame of the current scene at [timeSeconds] (the animation clock, seconds). */
+    fun drawFrame(timeSeconds: Float) {
+        val resources = gpu
+        if (resources == null) {
+            gl.glClearColor(ERROR_COLOR[0], ERROR_COLOR[1], ERROR_COLOR[2], 1f)
+            gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
+            return
+        }
+        lab.update(timeSeconds)
+        val scene = lab.scene
+        gl.glClearColor(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1f)
+        gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
+        val program = resources.program(scene.lighting.variant)
+        program.beginFrame(lab.view, lab.projection, scene.lighting, scene.light, scene.camera.eye)
+        val meshes = resources.meshes(scene.mode)
+        val objects = scene.objects
+        for (i in objects.indices) {
+            program.setObject(objects[i].model, objects[i].color)
+            meshes[i].draw()
+        }
+        if (scene.drawsLight) resources.point.draw(lab.view, lab.projection, scene.light, Scene.LIGHT_POINT_COLOR)
+    }
+
+    /** Deletes the GL objects while their context is still current (desktop shutdown). */
+    fun release() {
+        gpu?.close()
+        gpu = null
+    }
+
+    companion object {
+        /** Clear colour of a working frame: near black, so attenuated scenes fade into darkness. */
+        val BACKGROUND = floatArrayOf(0.02f, 0.02f, 0.03f)
+
+        /** Clear colour when the shaders failed: a dark red that says "something is wrong", never plain black. */
+        val ERROR_COLOR = floatArrayOf(0.45f, 0.05f, 0.05f)
+    }
+}

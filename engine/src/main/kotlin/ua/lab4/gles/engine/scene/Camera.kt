@@ -1,0 +1,22 @@
+package ua.lab4.gles.engine.scene
+
+import org.joml.Matrix4f
+import org.joml.Vector3fc
+
+/** Where the viewer is and what it looks at; right-handed, y up. */
+interface Camera {
+    /** The eye position in world space. */
+    val eye: Vector3fc
+
+    /** Writes the view (world -> eye) matrix into [dest] and returns it. */
+    fun viewMatrix(dest: Matrix4f): Matrix4f
+}
+
+/** A camera that does not move: looks from [eye] at [target] with y up. */
+class FixedCamera(override val eye: Vector3fc, private val target: Vector3fc) : Camera {
+    override fun viewMatrix(dest: Matrix4f): Matrix4f = dest.setLookAt(eye, target, Y_UP)
+
+    private companion object {
+        val Y_UP = org.joml.Vector3f(0f, 1f, 0f)
+    }
+}

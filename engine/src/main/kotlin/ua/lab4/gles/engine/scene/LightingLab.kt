@@ -1,0 +1,101 @@
+package ua.lab4.gles.engine.scene
+
+import org.joml.Matrix4f
+import org.joml.Matrix4fc
+
+/**
+ * The app's state without GL: the four scenes, the current [mode], the view size and matrices, touch routing.
+ * Shared by both backends; the renderer draws [scene]. Not thread-safe: call on the GL thread only (Android:
+ * through GLSurfaceView.queueEvent).
+ */
+class LightingLab {
+    /** One scene per mode, created once; switching modes keeps each scene's light and camera. */
+    val scenes: Map<Mode, Scene> = Mode.entries.associateWith { create(it) }
+
+    /** The mode shown. */
+    var mode: Mode = Mode.DIFFUSE
+        private set
+
+    /** The current scene. */
+    val scene: Scene get() = scenes.getValue(mode)
+
+    /** View size in pixels (at least 1). */
+    var width = 1
+        private set
+    var height = 1
+        private set
+
+    private val projectionMatrix = Matrix4f()
+    private val viewMatrix = Matrix4f()
+    private val viewProjectionMatrix = Matrix4f()
+
+    /** Projection of the current view size, column-major. */
+    val projection: Matrix4fc get() = projectionMatrix
+
+    /** The current scene's view matrix (after the last [update] or input). */
+    val view: Matrix4fc get() = viewMatrix
+
+    /** projection × view. */
+    val viewProjection: Matrix4fc get() = viewProjectionMatrix
+
+    init {
+        resize(1, 1)
+    }
+
+    /** Switches to [newMode]; returns true when it changed. */
+    fun select(newMode: Mode): Boolean {
+        if (newMode == mode) return false
+        mode = newMode
+        refreshView()
+        return true
+    }
+
+    /** The view is now [w] × [h] pixels. */
+    fun resize(w: Int, h: Int) {
+        width = w.coerceAtLeast(1)
+        height = h.coerceAtLeast(1)
+        Projection.perspective(width, height, projectionMatrix)
+        refreshView()
+    }
+
+    /** One touch sample for the current scene (see [Scene.touch]); returns true when something changed. */
+    fun touch(x: Float, y: Float, pointerCount: Int): Boolean {
+        refreshView()
+        val changed = scene.touch(x, y, pointerCount, width, height, viewProjectionMatrix)
+        if (changed) refreshView()
+        return changed
+    }
+
+    /** Brings the current scene to [timeSeconds] and refreshes the matrices. */
+    fun update(timeSeconds: Float) {
+        scene.update(timeSeconds)
+        refreshView()
+    }
+
+    private fun refreshView() {
+        scene.camera.viewMatrix(viewMatrix)
+        projectionMatrix.mul(viewMatrix, viewProjectionMatrix)
+    }
+
+    /** Everything touch and the menu change, for saving across rotation and process death. */
+    fun snapshot(): LabSnapshot = LabSnapshot(mode, Mode.entries.associateWith { scenes.getValue(it).saveState() })
+
+    /** Restores a [snapshot]. */
+    fun restore(snapshot: LabSnapshot) {
+        for ((m, state) in snapshot.sceneStates) scenes[m]?.restoreState(state)
+        mode = snapshot.mode
+        refreshView()
+    }
+
+    private companion object {
+        fun create(mode: Mode): Scene = when (mode) {
+            Mode.DIFFUSE -> QuadScene.diffuse()
+            Mode.SPECULAR -> QuadScene.specular()
+            Mode.PYRAMID -> PyramidScene()
+            Mode.NINE_CUBES -> NineCubesScene()
+        }
+    }
+}
+
+/** The saved state of a [LightingLab]: the mode and each scene's [Scene.saveState]. */
+data class LabSnapshot(val mode: Mode, val sceneStates: Map<Mode, FloatArray>)

@@ -1,0 +1,31 @@
+package ua.lab4.gles.engine.scene
+
+import org.joml.Matrix4fc
+import org.joml.Vector3f
+import org.joml.Vector3fc
+import ua.lab4.gles.engine.input.LightBox
+import ua.lab4.gles.engine.input.LightDragController
+import ua.lab4.gles.engine.lighting.Lighting
+
+/** The modes where touch moves a visible point light (Diffuse, Specular, Pyramid). */
+sealed class LitByDraggedLight(
+    mode: Mode,
+    lighting: Lighting,
+    initialLight: Vector3fc,
+    box: LightBox,
+) : Scene(mode, lighting) {
+    /** Moves [light] with touch. */
+    val lightDrag = LightDragController(Vector3f(initialLight), box)
+
+    override val light: Vector3fc get() = lightDrag.light
+    override val drawsLight: Boolean get() = true
+
+    override fun touch(x: Float, y: Float, pointerCount: Int, width: Int, height: Int, viewProjection: Matrix4fc) =
+        lightDrag.touch(x, y, pointerCount, width, height, viewProjection)
+
+    override fun saveState() = floatArrayOf(light.x(), light.y(), light.z())
+
+    override fun restoreState(state: FloatArray) {
+        if (state.size == 3) lightDrag.set(state[0], state[1], state[2])
+    }
+}
