@@ -68,17 +68,20 @@ apks() {
   need zipalign zipalign; need apksigner apksigner; need zip zip
   debug_keystore
   local cp; cp=$(tr ':' ' ' < "$OUT_DIR/runtime-classpath.txt")
+  # android-all has no java.* classes: the JDK provides them as a library for D8/R8.
+  local jdk=${JAVA_HOME:-$(dirname "$(dirname "$(readlink -f "$(command -v java)")")")}
   # Java resources of the libraries (the engine's shaders) go to the APK root, as AGP does.
   rm -rf "$OUT_DIR/javares" "$OUT_DIR/dex-debug" "$OUT_DIR/dex-release"
   mkdir -p "$OUT_DIR/javares" "$OUT_DIR/dex-debug" "$OUT_DIR/dex-release"
   for jar in $cp; do unzip -q -o "$jar" 'ua/lab4/gles/shaders/*' -d "$OUT_DIR/javares" 2>/dev/null || true; done
+  find "$OUT_DIR/javares" -exec touch -t 198001010000 {} +  # same bytes on every build
   [ -n "$(ls -A "$OUT_DIR/javares")" ] || { echo "error: no shader resources found in the engine jar" >&2; exit 1; }
   # shellcheck disable=SC2086
   java -cp "$R8_JAR" com.android.tools.r8.D8 --debug --min-api "$MIN_SDK" \
-    --lib "$ANDROID_JAR" --output "$OUT_DIR/dex-debug" "$APP_JAR" $cp
+    --lib "$ANDROID_JAR" --lib "$jdk" --output "$OUT_DIR/dex-debug" "$APP_JAR" $cp
   # shellcheck disable=SC2086
   java -cp "$R8_JAR" com.android.tools.r8.R8 --release --min-api "$MIN_SDK" \
-    --lib "$ANDROID_JAR" --pg-conf "$APP_DIR/proguard-rules.pro" --pg-conf "$OUT_DIR/aapt-rules.pro" \
+    --lib "$ANDROID_JAR" --lib "$jdk" --pg-conf "$APP_DIR/proguard-rules.pro" --pg-conf "$OUT_DIR/aapt-rules.pro" \
     --pg-map-output "$OUT_DIR/release-mapping.txt" --output "$OUT_DIR/dex-release" "$APP_JAR" $cp
   package_apk "$OUT_DIR/dex-debug" debug
   package_apk "$OUT_DIR/dex-release" release

@@ -196,7 +196,7 @@
         <artifactId>kotlin-maven-plugin</artifactId>
         <executions>
           <execution>
-            <id>compile</id>
+            <id>default-compile</id>
             <goals><goal>compile</goal></goals>
             <configuration>
               <sourceDirs>

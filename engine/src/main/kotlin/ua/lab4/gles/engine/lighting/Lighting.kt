@@ -32,22 +32,22 @@ data class Lighting(
         val SPECULAR = Lighting(LightingVariant.AMBIENT_SPECULAR, ka = 0.3f, ks = 0.7f, shininess = 200f)
 
         /**
-         * Pyramid: the assignment's 0.3 / 0.4 / 0.3 with p = 200 and F(D) = 1/(1 + D²); the light is twice as
-         * strong so that the attenuated scene, about 1.5 units from the light, is not dim.
+         * Pyramid: the assignment's 0.3 / 0.4 / 0.3 with p = 200 and F(D) = 1/(1 + D²); the light has intensity
+         * 4 so that the attenuated scene, about 1.5 units from the light, is not dim and the highlights stand out.
          */
         val PYRAMID = Lighting(
             LightingVariant.FULL_PHONG_ATTENUATED, ka = 0.3f, kd = 0.4f, ks = 0.3f, shininess = 200f,
-            attenuation = 1f, lightColor = Vector3f(2.5f),
+            attenuation = 1f, lightColor = Vector3f(4f),
         )
 
         /**
-         * Nine Cubes: ambient fades with the distance too, F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp). kq = 0.08 and a light of
-         * intensity 1.6 make the nearest cube (about 3 units from the eye) bright and the farthest (about 9) dark:
-         * F(3) = 0.58, F(9) = 0.13.
+         * Nine Cubes: ambient fades with the distance too, F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp). From the start view the
+         * nearest cube face is about 6.5 units from the eye (= the light) and the farthest about 13.8: kq = 0.06
+         * gives F = 0.28 and 0.08, and a light of intensity 2.6 turns that into a bright near cube and a dark far one.
          */
         val NINE_CUBES = Lighting(
-            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 0.08f,
-            lightColor = Vector3f(1.6f), ambientColor = Vector3f(1.6f),
+            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 0.06f,
+            lightColor = Vector3f(2.6f), ambientColor = Vector3f(2.6f),
         )
     }
 }

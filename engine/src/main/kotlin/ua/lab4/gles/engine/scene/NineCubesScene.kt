@@ -39,7 +39,7 @@ class NineCubesScene : Scene(Mode.NINE_CUBES, Lighting.NINE_CUBES) {
         /** Distance between neighbouring cube centres. */
         const val SPACING = 2.2f
         const val HALF_SIZE = 0.5f
-        val START_EYE: Vector3fc = Vector3f(3.6f, 3.2f, 7.6f)
+        val START_EYE: Vector3fc = Vector3f(4.0f, 3.4f, 8.8f)
 
         /** Cube centres, x fastest, then y, then z, from (-SPACING, -SPACING, -SPACING). */
         val CENTERS: List<Vector3fc> = (0 until 27).map { i ->

@@ -15,7 +15,7 @@ class QuadScene private constructor(mode: Mode, lighting: Lighting, color: Vecto
     LitByDraggedLight(mode, lighting, initialLight, BOX) {
 
     override val objects = listOf(SceneObject(QUAD, color))
-    override val camera: Camera = FixedCamera(Vector3f(0f, 3.2f, 4.2f), Vector3f(0f, 0f, 0.3f))
+    override val camera: Camera = FixedCamera(Vector3f(0f, 2.5f, 3.3f), Vector3f(0f, 0f, 0.2f))
 
     companion object {
         /** Edge length of the quad, world units. */

@@ -1,0 +1,10 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!-- The four modes, in the assignment's order; one checkable group so the current mode shows as checked. -->
+<menu xmlns:android="http://schemas.android.com/apk/res/android">
+    <group android:id="@+id/mode_group" android:checkableBehavior="single">
+        <item android:id="@+id/mode_diffuse" android:title="@string/mode_diffuse" android:showAsAction="never" />
+        <item android:id="@+id/mode_specular" android:title="@string/mode_specular" android:showAsAction="never" />
+        <item android:id="@+id/mode_pyramid" android:title="@string/mode_pyramid" android:showAsAction="never" />
+        <item android:id="@+id/mode_nine_cubes" android:title="@string/mode_nine_cubes" android:showAsAction="never" />
+    </group>
+</menu>

@@ -1,0 +1,61 @@
+package ua.lab4.gles.desktop
+
+import ua.lab4.gles.engine.gl.CheckedGl
+import ua.lab4.gles.engine.gl.Gl
+import ua.lab4.gles.engine.render.LightingRenderer
+import ua.lab4.gles.engine.scene.LightingLab
+import ua.lab4.gles.engine.scene.Mode
+
+/**
+ * The app's [LightingRenderer] driven headless: an EGL context on Mesa, an offscreen [width] × [height] target,
+ * the GL calls checked by [CheckedGl] unless [checked] is false (the benchmark). Used by `./lab4 shots`, the
+ * rendering tests and the benchmark. One thread; [close] destroys the context.
+ */
+class HeadlessRenderer(
+    val width: Int,
+    val height: Int,
+    highPrecision: Boolean = false,
+    checked: Boolean = true,
+    glWrapper: (Gl) -> Gl = { it },
+) : AutoCloseable {
+    val context = HeadlessContext()
+    private val target = OffscreenTarget(width, height)
+    private val gl: Gl = glWrapper(LwjglGl()).let { if (checked) CheckedGl(it) else it }
+
+    /** The renderer under test; its [LightingRenderer.lab] holds the scenes. */
+    val renderer = LightingRenderer(gl, LightingLab(), highPrecision)
+    val lab: LightingLab get() = renderer.lab
+
+    init {
+        target.bind()
+        renderer.onSurfaceCreated()
+        renderer.onSurfaceChanged(width, height)
+    }
+
+    /** Simulates a context loss and the rebuild that onSurfaceCreated does after it. */
+    fun recreateSurface() {
+        target.bind()
+        renderer.onSurfaceCreated()
+        renderer.onSurfaceChanged(width, height)
+    }
+
+    /** Draws [mode] at [timeSeconds] without reading back (the benchmark). */
+    fun draw(mode: Mode, timeSeconds: Float = 0f) {
+        lab.select(mode)
+        target.bind()
+        renderer.drawFrame(timeSeconds)
+    }
+
+    /** Draws [mode] at [timeSeconds] and reads the picture back; throws if the shaders failed to build. */
+    fun render(mode: Mode, timeSeconds: Float = 0f): RgbaImage {
+        renderer.failure?.let { throw IllegalStateException("renderer failed: $it") }
+        draw(mode, timeSeconds)
+        return target.read()
+    }
+
+    override fun close() {
+        renderer.release()
+        target.close()
+        context.close()
+    }
+}

@@ -1,0 +1,44 @@
+package ua.lab4.gles.desktop
+
+import com.google.gson.GsonBuilder
+import org.joml.Vector3fc
+import ua.lab4.gles.engine.scene.LightingLab
+import java.io.File
+
+/**
+ * The JSON written beside each screenshot: exactly what was rendered (matrices column-major, as uploaded).
+ */
+object ShotReport {
+    private val gson = GsonBuilder().setPrettyPrinting().serializeSpecialFloatingPointValues().create()
+
+    /** Writes [file] describing [lab]'s current scene at [timeSeconds]. */
+    fun write(file: File, lab: LightingLab, timeSeconds: Float) {
+        val scene = lab.scene
+        val l = scene.lighting
+        val report = linkedMapOf(
+            "mode" to scene.mode.name,
+            "width" to lab.width,
+            "height" to lab.height,
+            "time" to timeSeconds,
+            "view" to lab.view.get(FloatArray(16)).toList(),
+            "projection" to lab.projection.get(FloatArray(16)).toList(),
+            "eye" to vec(scene.camera.eye),
+            "light" to vec(scene.light),
+            "lightDrawn" to scene.drawsLight,
+            "lightColor" to vec(l.lightColor),
+            "ambientColor" to vec(l.ambientColor),
+            "surfaceColors" to scene.objects.map { vec(it.color) },
+            "variant" to l.variant.name,
+            "ka" to l.ka,
+            "kd" to l.kd,
+            "ks" to l.ks,
+            "shininess" to l.shininess,
+            "attenuation" to if (l.variant.attenuated) "1 / (1 + ${l.attenuation} * D^2)" else "none",
+            "attenuationKq" to if (l.variant.attenuated) l.attenuation else 0f,
+        )
+        file.absoluteFile.parentFile?.mkdirs()
+        file.writeText(gson.toJson(report) + "\n")
+    }
+
+    private fun vec(v: Vector3fc) = listOf(v.x(), v.y(), v.z())
+}
