@@ -18,7 +18,7 @@ class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(
         SceneObject(BOARD_DARK, Vector3f(0.2f, 0.22f, 0.25f)),
         pyramid,
     )
-    override val camera: Camera = FixedCamera(Vector3f(0f, 2.6f, 4.6f), Vector3f(0f, 0.5f, 0f))
+    override val camera: Camera = FixedCamera(Vector3f(0f, 3.3f, 4.4f), Vector3f(0f, 0.5f, 0f))
     override val animates: Boolean get() = true
 
     /** The pyramid's current turn about y, radians. */
@@ -40,7 +40,7 @@ class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(
         const val HALF_BASE = 0.75f
         const val HEIGHT = 1.3f
 
-        val BOX = LightBox(-2.5f, 2.5f, 0.4f, 3.5f, -2.5f, 2.5f)
+        val BOX = LightBox(-2.5f, 2.5f, 0.4f, 3.5f, -2.5f, 3f)
 
         private val PYRAMID = MeshBuilder().pyramid(Vector3f(0f, BASE_Y, 0f), HALF_BASE, HEIGHT).build()
         private val BOARD_LIGHT = MeshBuilder().chessboard(BOARD_SQUARES, BOARD_SIZE, 0f, 0).build()

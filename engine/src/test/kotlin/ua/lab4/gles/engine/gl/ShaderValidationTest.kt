@@ -1,0 +1,57 @@
+package ua.lab4.gles.engine.gl
+
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertNotEquals
+import org.junit.jupiter.api.DynamicTest
+import org.junit.jupiter.api.Test
+import org.junit.jupiter.api.TestFactory
+import org.junit.jupiter.api.io.TempDir
+import ua.lab4.gles.engine.lighting.LightingVariant
+import java.io.File
+import java.nio.file.Path
+import java.util.concurrent.TimeUnit
+
+/**
+ * Every shader file, in every variant the engine builds, through glslangValidator (the Khronos reference front end;
+ * Debian package glslang-tools). The stage comes from the extension (.vert / .frag).
+ */
+class ShaderValidationTest {
+    @TempDir
+    lateinit var dir: Path
+
+    private fun validate(source: ShaderSource, extension: String): Pair<Int, String> {
+        val validator = listOf("/usr/bin/glslangValidator", "/usr/local/bin/glslangValidator").firstOrNull { File(it).canExecute() }
+            ?: error("glslangValidator not found: install the Debian package glslang-tools (./lab4 setup)")
+        val file = dir.resolve("${source.name.substringBefore('.').filter { it.isLetterOrDigit() }}-${System.nanoTime()}.$extension").toFile()
+        file.writeText(source.text)
+        val process = ProcessBuilder(validator, file.path).redirectErrorStream(true).start()
+        val output = process.inputStream.bufferedReader().readText()
+        check(process.waitFor(60, TimeUnit.SECONDS)) { "glslangValidator timed out" }
+        return process.exitValue() to output
+    }
+
+    /** Every (file, defines) the engine compiles. */
+    private fun sources(): List<Pair<ShaderSource, String>> {
+        val fragments = LightingVariant.entries.flatMap { v ->
+            listOf(false, true).map { high -> ShaderSource.load("phong.frag", v.defines(high)) to "frag" }
+        }
+        val shipped = File(ShaderSource::class.java.getResource(ShaderSource.RESOURCE_DIR)!!.toURI()).list()!!.sorted()
+        val plain = shipped.filter { it != "phong.frag" }.map { ShaderSource.load(it) to it.substringAfterLast('.') }
+        return plain + fragments
+    }
+
+    @TestFactory
+    fun `every shader variant is valid GLSL ES`() = sources().map { (source, ext) ->
+        DynamicTest.dynamicTest(source.name) {
+            val (exit, output) = validate(source, ext)
+            assertEquals(0, exit, "${source.name}:\n$output")
+        }
+    }
+
+    @Test
+    fun `the validator catches a broken shader`() {
+        val broken = ShaderSource.fromText("broken.frag", "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vColour; }\n")
+        val (exit, output) = validate(broken, "frag")
+        assertNotEquals(0, exit, output)
+    }
+}

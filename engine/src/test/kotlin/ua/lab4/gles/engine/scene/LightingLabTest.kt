@@ -1,0 +1,63 @@
+package ua.lab4.gles.engine.scene
+
+import org.joml.Vector3f
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertFalse
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.api.Test
+
+class LightingLabTest {
+    @Test
+    fun `only the pyramid animates and only the cubes hide the light`() {
+        val lab = LightingLab()
+        assertEquals(listOf(Mode.PYRAMID), Mode.entries.filter { lab.scenes.getValue(it).animates })
+        assertEquals(listOf(Mode.NINE_CUBES), Mode.entries.filter { !lab.scenes.getValue(it).drawsLight })
+    }
+
+    @Test
+    fun `in nine cubes the light is at the eye`() {
+        val lab = LightingLab()
+        lab.select(Mode.NINE_CUBES)
+        lab.resize(1000, 2000)
+        lab.touch(500f, 1000f, 1)
+        lab.touch(500f, 600f, 1)
+        assertEquals(Vector3f(lab.scene.camera.eye), Vector3f(lab.scene.light))
+    }
+
+    @Test
+    fun `the pyramid turns by speed times t`() {
+        val scene = LightingLab().scenes.getValue(Mode.PYRAMID) as PyramidScene
+        scene.update(2f)
+        assertEquals(2f * PyramidScene.SPEED_RADIANS_PER_SECOND, scene.angle, 1e-5f)
+        scene.update(Float.NaN)
+        assertEquals(2f * PyramidScene.SPEED_RADIANS_PER_SECOND, scene.angle, 1e-5f)
+    }
+
+    @Test
+    fun `a snapshot restores mode, lights and camera into a new lab`() {
+        val lab = LightingLab()
+        lab.resize(1080, 2400)
+        lab.touch(300f, 1300f, 1)
+        lab.select(Mode.NINE_CUBES)
+        lab.touch(500f, 1000f, 1)
+        lab.touch(700f, 800f, 1)
+        val snapshot = lab.snapshot()
+
+        val restored = LightingLab()
+        restored.restore(snapshot)
+        assertEquals(Mode.NINE_CUBES, restored.mode)
+        for (mode in Mode.entries) {
+            assertTrue(lab.scenes.getValue(mode).saveState().contentEquals(restored.scenes.getValue(mode).saveState()), "$mode")
+        }
+        assertFalse(lab.scenes.getValue(Mode.DIFFUSE).saveState().contentEquals(LightingLab().scenes.getValue(Mode.DIFFUSE).saveState()))
+    }
+
+    @Test
+    fun `a damaged snapshot is ignored`() {
+        val lab = LightingLab()
+        val fresh = lab.scenes.getValue(Mode.DIFFUSE).saveState()
+        lab.restore(LabSnapshot(Mode.SPECULAR, mapOf(Mode.DIFFUSE to floatArrayOf(1f), Mode.NINE_CUBES to FloatArray(5) { Float.NaN })))
+        assertEquals(Mode.SPECULAR, lab.mode)
+        assertTrue(fresh.contentEquals(lab.scenes.getValue(Mode.DIFFUSE).saveState()))
+    }
+}
