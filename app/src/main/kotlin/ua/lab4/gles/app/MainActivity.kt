@@ -33,6 +33,9 @@ class MainActivity : Activity() {
     lateinit var overlay: TextView
         private set
 
+    /** The options menu once created, so the checked item can follow the mode. */
+    private var modeMenu: Menu? = null
+
     /** The mode shown (the UI thread's copy; the engine's is on the GL thread). */
     var mode: Mode = Mode.DIFFUSE
         private set
@@ -95,7 +98,12 @@ class MainActivity : Activity() {
         title = getString(ui.title)
         overlay.setText(ui.hint)
         glView?.showMode(newMode)
-        invalidateOptionsMenu()
+        modeMenu?.let(::checkCurrentMode)
+    }
+
+    /** Checks the current mode's item; the menu's single-choice group unchecks the others. */
+    private fun checkCurrentMode(menu: Menu) {
+        menu.findItem(ModeUi.of(mode).menuId)?.isChecked = true
     }
 
     override fun onResume() {
@@ -113,17 +121,13 @@ class MainActivity : Activity() {
     override fun onCreateOptionsMenu(menu: Menu): Boolean {
         if (glView == null) return false
         menuInflater.inflate(R.menu.modes, menu)
+        modeMenu = menu
+        checkCurrentMode(menu)
         return super.onCreateOptionsMenu(menu)
-    }
-
-    override fun onPrepareOptionsMenu(menu: Menu): Boolean {
-        menu.findItem(ModeUi.of(mode).menuId)?.isChecked = true
-        return super.onPrepareOptionsMenu(menu)
     }
 
     override fun onOptionsItemSelected(item: MenuItem): Boolean {
         val ui = ModeUi.ofMenuId(item.itemId) ?: return super.onOptionsItemSelected(item)
-        item.isChecked = true
         showMode(ui.mode)
         return true
     }

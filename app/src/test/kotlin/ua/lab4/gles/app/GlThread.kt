@@ -1,0 +1,19 @@
+package ua.lab4.gles.app
+
+import java.util.concurrent.CountDownLatch
+import java.util.concurrent.TimeUnit
+
+/**
+ * Runs [block] on the view's GL thread (through queueEvent, after everything queued before it) and returns its
+ * result to the test thread. The latch gives the test a happens-before edge to the GL thread's writes.
+ */
+fun <T> LabSurfaceView.onGlThread(block: () -> T): T {
+    val done = CountDownLatch(1)
+    var result: Result<T>? = null
+    queueEvent {
+        result = runCatching(block)
+        done.countDown()
+    }
+    check(done.await(10, TimeUnit.SECONDS)) { "the GL thread did not run the event within 10 s" }
+    return result!!.getOrThrow()
+}

@@ -1,0 +1,74 @@
+package ua.lab4.gles.app
+
+import android.opengl.GLSurfaceView
+import org.junit.Assert.assertEquals
+import org.junit.Assert.assertFalse
+import org.junit.Assert.assertNotNull
+import org.junit.Assert.assertTrue
+import org.junit.Test
+import org.junit.runner.RunWith
+import org.robolectric.Robolectric
+import org.robolectric.RobolectricTestRunner
+import org.robolectric.Shadows.shadowOf
+import org.robolectric.annotation.Config
+import ua.lab4.gles.R
+import ua.lab4.gles.engine.scene.Mode
+
+@RunWith(RobolectricTestRunner::class)
+class MenuTest {
+    private fun started() = Robolectric.buildActivity(MainActivity::class.java).setup()
+
+    private fun titles(activity: MainActivity): List<String> {
+        val menu = shadowOf(activity).optionsMenu
+        assertNotNull("options menu was created", menu)
+        return (0 until menu.size()).map { menu.getItem(it).title.toString() }
+    }
+
+    @Test
+    fun `four modes in the assignment's order, in English`() {
+        started().use { c ->
+            assertEquals(listOf("Diffuse lighting", "Specular lighting", "Pyramid", "Nine Cubes"), titles(c.get()))
+        }
+    }
+
+    @Test
+    @Config(qualifiers = "uk")
+    fun `four modes in Ukrainian`() {
+        started().use { c ->
+            assertEquals(listOf("Дифузне освітлення", "Дзеркальне освітлення", "Піраміда", "Дев'ять кубів"), titles(c.get()))
+        }
+    }
+
+    @Test
+    fun `selecting an item switches the scene, the checked item and the render mode`() {
+        started().use { c ->
+            val activity = c.get()
+            val view = activity.glView!!
+            val menu = shadowOf(activity).optionsMenu
+            assertTrue("Diffuse is checked at start", menu.findItem(R.id.mode_diffuse).isChecked)
+            for (ui in ModeUi.entries) {
+                assertTrue(shadowOf(activity).clickMenuItem(ui.menuId))
+                assertEquals(ui.mode, activity.mode)
+                assertEquals(ui.mode, view.onGlThread { view.engine.lab.mode })
+                for (other in ModeUi.entries) {
+                    assertEquals("${other.mode} checked?", other == ui, menu.findItem(other.menuId).isChecked)
+                }
+                val expected = if (ui.mode == Mode.PYRAMID) GLSurfaceView.RENDERMODE_CONTINUOUSLY else GLSurfaceView.RENDERMODE_WHEN_DIRTY
+                assertEquals("render mode of ${ui.mode}", expected, view.renderMode)
+                assertEquals(activity.getString(ui.hint), activity.overlay.text.toString())
+                assertEquals(activity.getString(ui.title), activity.title.toString())
+            }
+        }
+    }
+
+    @Test
+    fun `the hint names the gestures of the mode`() {
+        started().use { c ->
+            val activity = c.get()
+            assertTrue(activity.overlay.text.toString().contains("Drag: move the light"))
+            shadowOf(activity).clickMenuItem(R.id.mode_nine_cubes)
+            assertTrue(activity.overlay.text.toString().contains("fly forward/back"))
+            assertFalse(activity.overlay.text.toString().contains("move the light"))
+        }
+    }
+}
