@@ -76,6 +76,10 @@
     <testResources>
       <testResource>
         <directory>src/test/resources</directory>
+      </testResource>
+      <!-- Robolectric's test_config.properties, which AGP writes itself under Gradle -->
+      <testResource>
+        <directory>src/test/maven-resources</directory>
         <filtering>true</filtering>
       </testResource>
     </testResources>
@@ -216,6 +220,25 @@
             <phase>generate-sources</phase>
             <goals><goal>add-source</goal></goals>
             <configuration><sources><source>${aapt.gen.dir}</source></sources></configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- *IT tests run after the APKs are packaged (mvn verify): they read the real APK files. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-failsafe-plugin</artifactId>
+        <version>3.5.2</version>
+        <configuration>
+          <systemPropertyVariables>
+            <lab4.apkDir>${android.build.dir}</lab4.apkDir>
+            <lab4.applicationId>${lab4.applicationId}</lab4.applicationId>
+            <lab4.minSdk>${lab4.minSdk}</lab4.minSdk>
+            <lab4.targetSdk>${lab4.targetSdk}</lab4.targetSdk>
+          </systemPropertyVariables>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>integration-test</goal><goal>verify</goal></goals>
           </execution>
         </executions>
       </plugin>

@@ -1,0 +1,50 @@
+// app: the Android application (AGP 9, built-in Kotlin). Maven twin: app/pom.xml + app/android-build.sh.
+// Application id, SDK levels and version come from gradle.properties, which the Maven build reads too.
+plugins {
+    alias(libs.plugins.android.application)
+}
+
+fun prop(name: String): String = providers.gradleProperty(name).get()
+
+android {
+    namespace = prop("lab4.applicationId")
+    compileSdk = prop("lab4.compileSdk").toInt()
+
+    defaultConfig {
+        applicationId = prop("lab4.applicationId")
+        minSdk = prop("lab4.minSdk").toInt()
+        targetSdk = prop("lab4.targetSdk").toInt()
+        versionCode = prop("lab4.versionCode").toInt()
+        versionName = prop("lab4.versionName")
+    }
+
+    buildTypes {
+        release {
+            isMinifyEnabled = true
+            proguardFiles(getDefaultProguardFile("proguard-android-optimize.txt"), "proguard-rules.pro")
+            // Signed with the debug key so it installs; use your own signingConfig for a store release.
+            signingConfig = signingConfigs.getByName("debug")
+        }
+    }
+
+    compileOptions {
+        sourceCompatibility = JavaVersion.VERSION_17
+        targetCompatibility = JavaVersion.VERSION_17
+    }
+
+    testOptions {
+        unitTests.isIncludeAndroidResources = true
+        unitTests.all { it.useJUnitPlatform() }
+    }
+}
+
+dependencies {
+    implementation(project(":engine"))
+    testImplementation(libs.robolectric)
+    testImplementation(libs.junit4)
+    testImplementation(platform(libs.junit.bom))
+    testImplementation(libs.junit.jupiter)
+    testImplementation(libs.junit.vintage.engine)
+    testImplementation(libs.tomlj)
+    testRuntimeOnly(libs.junit.platform.launcher)
+}

@@ -1,0 +1,71 @@
+package ua.lab4.gles.app
+
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.params.ParameterizedTest
+import org.junit.jupiter.params.provider.ValueSource
+import java.io.File
+import java.util.concurrent.TimeUnit
+import java.util.zip.ZipFile
+
+/**
+ * Checks the APKs Maven packaged (run by failsafe after `package`): signed, aligned, the manifest a launcher and
+ * the Play Store expect, and — for the R8-shrunk release — the Activity and the renderer entry point still in the
+ * dex, and the shader files still in the APK, so the release build starts.
+ */
+class ApkIT {
+    private val dir = File(System.getProperty("lab4.apkDir") ?: "target/android")
+
+    private fun run(vararg command: String): String {
+        val process = ProcessBuilder(*command).redirectErrorStream(true).start()
+        val output = process.inputStream.bufferedReader().readText()
+        assertTrue(process.waitFor(120, TimeUnit.SECONDS), "${command[0]} timed out")
+        assertEquals(0, process.exitValue(), "${command.joinToString(" ")}:\n$output")
+        return output
+    }
+
+    private fun apk(kind: String) = File(dir, "Lab4_GLES-$kind.apk").also { assertTrue(it.isFile, "$it was not built") }
+
+    @ParameterizedTest
+    @ValueSource(strings = ["debug", "release"])
+    fun `signed, aligned, and the manifest is what the assignment asks for`(kind: String) {
+        val apk = apk(kind).path
+        run("apksigner", "verify", "--min-sdk-version", "28", apk)
+        run("zipalign", "-c", "-p", "4", apk)
+        val badging = run("aapt2", "dump", "badging", apk)
+        assertTrue(badging.contains("package: name='${System.getProperty("lab4.applicationId")}'"), badging)
+        assertTrue(badging.contains("sdkVersion:'${System.getProperty("lab4.minSdk")}'"), badging)
+        assertTrue(badging.contains("targetSdkVersion:'${System.getProperty("lab4.targetSdk")}'"), badging)
+        assertTrue(badging.contains("uses-gl-es: '0x30002'"), badging)
+        assertTrue(badging.contains("launchable-activity: name='ua.lab4.gles.app.MainActivity'"), badging)
+        assertTrue(badging.contains("application-label:'Lab4_GLES'"), badging)
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = ["debug", "release"])
+    fun `the dex keeps the Activity and the renderer entry point`(kind: String) {
+        val dex = run("dexdump", apk(kind).path)
+        for (cls in listOf("Lua/lab4/gles/app/MainActivity;", "Lua/lab4/gles/app/GlesRenderer;")) {
+            assertTrue(dex.contains("Class descriptor  : '$cls'"), "$kind dex lacks $cls")
+        }
+        val renderer = dex.substringAfter("Class descriptor  : 'Lua/lab4/gles/app/GlesRenderer;'").substringBefore("Class descriptor")
+        for (method in listOf("onSurfaceCreated", "onSurfaceChanged", "onDrawFrame")) {
+            assertTrue(renderer.contains("name          : '$method'"), "$kind GlesRenderer lacks $method")
+        }
+        val activity = dex.substringAfter("Class descriptor  : 'Lua/lab4/gles/app/MainActivity;'").substringBefore("Class descriptor")
+        assertTrue(activity.contains("name          : 'onCreate'"), "$kind MainActivity lacks onCreate")
+    }
+
+    @ParameterizedTest
+    @ValueSource(strings = ["debug", "release"])
+    fun `the shaders travel inside the APK`(kind: String) {
+        ZipFile(apk(kind)).use { zip ->
+            for (shader in listOf("lit.vert", "phong.frag", "point.vert", "point.frag")) {
+                val entry = zip.getEntry("ua/lab4/gles/shaders/$shader")
+                assertTrue(entry != null && entry.size > 0, "$kind APK lacks $shader")
+            }
+            val arsc = zip.getEntry("resources.arsc")
+            assertEquals(java.util.zip.ZipEntry.STORED, arsc.method, "targetSdk 30+ needs resources.arsc uncompressed")
+        }
+    }
+}

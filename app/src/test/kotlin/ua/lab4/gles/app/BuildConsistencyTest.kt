@@ -1,0 +1,111 @@
+package ua.lab4.gles.app
+
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertFalse
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.api.Test
+import org.tomlj.Toml
+import org.w3c.dom.Element
+import java.io.File
+import java.util.Properties
+import javax.xml.parsers.DocumentBuilderFactory
+
+/**
+ * The Gradle files (for Android Studio, not run here) and the Maven build (run here) must agree on modules,
+ * source folders, SDK levels, library versions and each module's libraries. Fails naming what differs.
+ */
+class BuildConsistencyTest {
+    private val root = File(System.getProperty("lab4.rootDir") ?: "..").canonicalFile
+    private val toml = Toml.parse(File(root, "gradle/libs.versions.toml").toPath())
+
+    private fun pom(path: String): Element =
+        DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(File(root, path)).documentElement
+
+    private fun Element.children(name: String): List<Element> =
+        (0 until childNodes.length).map { childNodes.item(it) }.filterIsInstance<Element>().filter { it.tagName == name }
+
+    private fun Element.child(name: String): Element? = children(name).firstOrNull()
+    private fun Element.text(name: String): String? = child(name)?.textContent?.trim()
+
+    private fun gradle(path: String) = File(root, path).readText()
+
+    @Test
+    fun `the same modules in settings_gradle_kts and the Maven reactor`() {
+        val maven = pom("pom.xml").child("modules")!!.children("module").map { it.textContent.trim() }
+        val include = Regex("""include\(([^)]*)\)""").find(gradle("settings.gradle.kts"))!!.groupValues[1]
+        val gradleModules = Regex("\"(:?[^\"]+)\"").findAll(include).map { it.groupValues[1].removePrefix(":") }.toList()
+        assertEquals(maven.sorted(), gradleModules.sorted())
+        assertTrue(gradle("settings.gradle.kts").contains("rootProject.name = \"Lab4_GLES\""))
+        for (m in maven) assertTrue(File(root, "$m/build.gradle.kts").isFile, "$m/build.gradle.kts missing")
+    }
+
+    @Test
+    fun `every version in the catalog equals its pom property`() {
+        val properties = pom("pom.xml").child("properties")!!
+        val versions = toml.getTable("versions")!!
+        val gradleOnly = setOf("agp")
+        for (key in versions.keySet()) {
+            if (key in gradleOnly) continue
+            val mavenValue = properties.text("$key.version")
+            assertEquals(versions.getString(key), mavenValue, "libs.versions.toml $key vs pom.xml <$key.version>")
+        }
+        assertTrue(toml.getString("versions.agp")!!.startsWith("9."), "AGP 9.x")
+        val wrapper = Properties().apply { File(root, "gradle/wrapper/gradle-wrapper.properties").reader().use(::load) }
+        assertTrue(wrapper.getProperty("distributionUrl").contains("gradle-9."), "Gradle 9.x wrapper")
+    }
+
+    @Test
+    fun `both builds use the default source folders`() {
+        for (m in listOf("engine", "app", "desktop")) {
+            val build = pom("$m/pom.xml").child("build")!!
+            assertEquals("src/main/kotlin", build.text("sourceDirectory"), "$m main sources")
+            assertEquals("src/test/kotlin", build.text("testSourceDirectory"), "$m test sources")
+            assertFalse(gradle("$m/build.gradle.kts").contains("srcDir"), "$m/build.gradle.kts must keep Gradle's defaults")
+            assertTrue(File(root, "$m/src/main/kotlin").isDirectory)
+        }
+        assertTrue(File(root, "app/src/main/AndroidManifest.xml").isFile, "AGP's default manifest location")
+        assertTrue(File(root, "app/src/main/res").isDirectory, "AGP's default res location")
+        assertTrue(File(root, "engine/src/main/resources/ua/lab4/gles/shaders").isDirectory)
+    }
+
+    @Test
+    fun `SDK levels and identity come from gradle_properties in both builds`() {
+        val props = Properties().apply { File(root, "gradle.properties").reader().use(::load) }
+        val app = gradle("app/build.gradle.kts")
+        for ((dsl, key) in listOf(
+            "namespace" to "lab4.applicationId", "applicationId" to "lab4.applicationId", "compileSdk" to "lab4.compileSdk",
+            "minSdk" to "lab4.minSdk", "targetSdk" to "lab4.targetSdk", "versionCode" to "lab4.versionCode",
+            "versionName" to "lab4.versionName",
+        )) {
+            assertTrue(Regex("""$dsl = prop\("$key"\)""").containsMatchIn(app), "app/build.gradle.kts: $dsl must read $key")
+        }
+        // What the Maven build put into the manifest it packaged (and Robolectric reads).
+        val merged = File(System.getProperty("lab4.apkDir") ?: "target/android", "AndroidManifest.xml").readText()
+        assertTrue(merged.contains("package=\"${props["lab4.applicationId"]}\""), merged)
+        assertTrue(merged.contains("android:minSdkVersion=\"${props["lab4.minSdk"]}\""), merged)
+        assertTrue(merged.contains("android:targetSdkVersion=\"${props["lab4.targetSdk"]}\""), merged)
+        assertTrue(merged.contains("android:versionName=\"${props["lab4.versionName"]}\""), merged)
+        assertEquals(props["lab4.targetSdk"], props["lab4.compileSdk"], "compileSdk = targetSdk")
+        assertFalse(gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"), "AGP rejects uses-sdk in the manifest")
+    }
+
+    @Test
+    fun `each module's libraries are the same in both builds`() {
+        val libraries = toml.getTable("libraries")!!
+        val aliasOf = libraries.keySet().associateBy { libraries.getString("$it.module")!! }
+        val implicit = setOf("org.jetbrains.kotlin:kotlin-stdlib", "ua.lab4.gles:lab4-engine", "org.robolectric:android-all")
+        for (m in listOf("engine", "app", "desktop")) {
+            val build = gradle("$m/build.gradle.kts")
+            val deps = pom("$m/pom.xml").child("dependencies")!!.children("dependency")
+            for (d in deps) {
+                val coordinates = "${d.text("groupId")}:${d.text("artifactId")}"
+                if (coordinates in implicit) continue
+                val alias = aliasOf[coordinates] ?: error("$m: $coordinates has no entry in libs.versions.toml")
+                val accessor = "libs." + alias.replace('-', '.')
+                assertTrue(Regex(Regex.escape(accessor) + "\\b(?!\\.)").containsMatchIn(build), "$m/build.gradle.kts lacks $accessor ($coordinates)")
+            }
+            val usesEngine = deps.any { it.text("artifactId") == "lab4-engine" }
+            assertEquals(usesEngine, build.contains("project(\":engine\")"), "$m depends on the engine in one build only")
+        }
+    }
+}
