@@ -18,7 +18,6 @@ import org.lwjgl.egl.EGL10.eglDestroyContext
 import org.lwjgl.egl.EGL10.eglGetError
 import org.lwjgl.egl.EGL10.eglInitialize
 import org.lwjgl.egl.EGL10.eglMakeCurrent
-import org.lwjgl.egl.EGL10.eglTerminate
 import org.lwjgl.egl.EGL12.EGL_RENDERABLE_TYPE
 import org.lwjgl.egl.EGL12.eglBindAPI
 import org.lwjgl.egl.EGL14.EGL_OPENGL_ES_API
@@ -34,11 +33,13 @@ import org.lwjgl.system.MemoryStack
 /**
  * A headless OpenGL ES 3.2 context on Mesa (llvmpipe) through EGL's surfaceless platform: no window, no display.
  * Draw into an [OffscreenTarget]. The context is current on the creating thread only (EGL contexts are per
- * thread): create, use and [close] it on one thread. [close] is the "context loss": GL objects die with it.
+ * thread): create, use and [close] it on one thread; with several on a thread, [makeCurrent] picks one.
+ * [close] is a "context loss": the GL objects die with it.
  */
 class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
     private val display: Long
     private val context: Long
+    private val capabilities: org.lwjgl.opengles.GLESCapabilities
 
     init {
         val getPlatformDisplay = EGL.getFunctionProvider()?.getFunctionAddress("eglGetPlatformDisplayEXT") ?: 0L
@@ -67,7 +68,13 @@ class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
             if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) fail("eglMakeCurrent failed")
             ctx
         }
-        GLES.createCapabilities()
+        capabilities = GLES.createCapabilities()
+    }
+
+    /** Makes this context current on the calling thread again (when several exist on one thread). */
+    fun makeCurrent() {
+        check(eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) { "eglMakeCurrent failed" }
+        GLES.setCapabilities(capabilities)
     }
 
     /** GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)". */
@@ -76,10 +83,13 @@ class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
     /** GL_VERSION, e.g. "OpenGL ES 3.2 Mesa 22.3.6". */
     val version: String get() = GLES20.glGetString(GLES20.GL_VERSION) ?: "?"
 
+    /**
+     * Destroys the context. The display stays initialised: it is shared by every context of the process, and
+     * eglTerminate would pull it from under the others.
+     */
     override fun close() {
         eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT)
         eglDestroyContext(display, context)
-        eglTerminate(display)
         GLES.setCapabilities(null)
     }
 

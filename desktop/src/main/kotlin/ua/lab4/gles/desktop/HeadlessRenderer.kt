@@ -34,6 +34,7 @@ class HeadlessRenderer(
 
     /** Simulates a context loss and the rebuild that onSurfaceCreated does after it. */
     fun recreateSurface() {
+        context.makeCurrent()
         target.bind()
         renderer.onSurfaceCreated()
         renderer.onSurfaceChanged(width, height)
@@ -42,6 +43,7 @@ class HeadlessRenderer(
     /** Draws [mode] at [timeSeconds] without reading back (the benchmark). */
     fun draw(mode: Mode, timeSeconds: Float = 0f) {
         lab.select(mode)
+        context.makeCurrent()
         target.bind()
         renderer.drawFrame(timeSeconds)
     }
@@ -54,6 +56,7 @@ class HeadlessRenderer(
     }
 
     override fun close() {
+        context.makeCurrent()
         renderer.release()
         target.close()
         context.close()

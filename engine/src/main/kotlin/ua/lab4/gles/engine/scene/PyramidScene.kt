@@ -11,7 +11,8 @@ import ua.lab4.gles.engine.lighting.Lighting
  * every side face passes through the mirror direction as it turns and shows a highlight.
  */
 class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(0.3f, 2.1f, 1.6f), BOX) {
-    private val pyramid = SceneObject(PYRAMID, Vector3f(0.9f, 0.3f, 0.2f))
+    /** The turning pyramid (drawn last, after the board). */
+    val pyramid = SceneObject(PYRAMID, Vector3f(0.9f, 0.3f, 0.2f))
 
     override val objects = listOf(
         SceneObject(BOARD_LIGHT, Vector3f(0.85f, 0.85f, 0.8f)),

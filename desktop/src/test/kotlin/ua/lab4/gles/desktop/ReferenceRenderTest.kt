@@ -1,0 +1,61 @@
+package ua.lab4.gles.desktop
+
+import org.junit.jupiter.api.AfterAll
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.api.TestInstance
+import org.junit.jupiter.params.ParameterizedTest
+import org.junit.jupiter.params.provider.MethodSource
+import ua.lab4.gles.engine.scene.Mode
+
+/**
+ * Every pixel the shaders make, against the assignment's formulas evaluated on the CPU ([CpuReference]), leaving
+ * out only pixels within 1 px of a silhouette or of the light point.
+ * - highp (HIGHP define): at most [HIGHP_TOLERANCE]/255 per channel, everywhere.
+ * - as shipped (mediump colours; llvmpipe computes mediump in real FP16, like a phone): see [MEDIUMP_TOLERANCE].
+ */
+@TestInstance(TestInstance.Lifecycle.PER_CLASS)
+class ReferenceRenderTest {
+    private val highp = HeadlessRenderer(256, 512, highPrecision = true)
+
+    @AfterAll
+    fun close() = highp.close()
+
+    fun frames() = REFERENCE_FRAMES.map { (mode, t) -> org.junit.jupiter.params.provider.Arguments.of(mode, t) }
+
+    private fun check(renderer: HeadlessRenderer, mode: Mode, t: Float, tolerance: Int, tag: String) {
+        val actual = renderer.render(mode, t)
+        val reference = cpuReference(renderer.lab, t)
+        val expected = RgbaImage(renderer.width, renderer.height, reference.pixels)
+        val result = ImageDiff.compare(actual, expected, tolerance) { x, y ->
+            !reference.nearSilhouette(x, y) && !nearLightPoint(renderer.lab, x, y)
+        }
+        println("$tag $mode t=$t: $result")
+        assertTrue(result.compared > renderer.width * renderer.height / 2, "too few pixels compared: $result")
+        if (result.maxError > tolerance) {
+            val files = ImageDiff.writeFailure("reference-$tag-${mode.name.lowercase()}-t$t", actual, expected)
+            throw AssertionError("$tag $mode t=$t differs from the CPU reference: $result; see $files")
+        }
+    }
+
+    @ParameterizedTest(name = "highp {0} t={1}")
+    @MethodSource("frames")
+    fun `highp matches the formulas within 2 of 255 on every pixel`(mode: Mode, t: Float) =
+        check(highp, mode, t, HIGHP_TOLERANCE, "highp")
+
+    @ParameterizedTest(name = "mediump {0} t={1}")
+    @MethodSource("frames")
+    fun `mediump as shipped stays within the measured FP16 error`(mode: Mode, t: Float) {
+        HeadlessRenderer(256, 512, highPrecision = false).use { check(it, mode, t, MEDIUMP_TOLERANCE, "mediump") }
+    }
+
+    companion object {
+        const val HIGHP_TOLERANCE = 2
+
+        /**
+         * Shipped precision: mediump colours, highp geometry (phong.frag). Measured max error 1/255 in every mode
+         * (printed by this test); 2 leaves one step for a driver's rounding. With geometry in mediump too the
+         * measurement was 49/255 in the Specular highlight and 20/255 on the Pyramid: see the README.
+         */
+        const val MEDIUMP_TOLERANCE = 2
+    }
+}
