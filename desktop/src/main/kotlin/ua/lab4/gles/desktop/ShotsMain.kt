@@ -9,7 +9,7 @@ import java.util.Locale
 import kotlin.system.exitProcess
 
 /** Times (seconds) of the extra Pyramid frames. */
-val PYRAMID_FRAME_TIMES = listOf(0f, 0.5f, 1f, 2f)
+val PYRAMID_FRAME_TIMES = listOf(0f, 0.2f, 0.6f, 1f, 2f)
 
 /** File name stem of each mode's screenshot. */
 fun Mode.shotName(): String = when (this) {

@@ -42,10 +42,15 @@ class CpuReference(
     lateinit var faceIds: IntArray
         private set
 
+    /** Which item (index into the list given to [render]) each pixel shows, or -1 for the background. */
+    lateinit var itemIds: IntArray
+        private set
+
     fun render(items: List<Item>): CpuReference {
         val triangles = triangles(items)
         pixels = IntArray(width * height)
         faceIds = IntArray(width * height) { -1 }
+        itemIds = IntArray(width * height) { -1 }
         val origin = Vector3d()
         val direction = Vector3d()
         val background = LightingRenderer.BACKGROUND.map { LightingModel.toByte(it.toDouble()) }
@@ -71,6 +76,7 @@ class CpuReference(
                     val c = LightingModel.shade(lighting, point, hit.normal, Vector3d(light), Vector3d(eye), items[hit.item].color)
                     pixels[i] = (LightingModel.toByte(c.x) shl 16) or (LightingModel.toByte(c.y) shl 8) or LightingModel.toByte(c.z)
                     faceIds[i] = hit.face
+                    itemIds[i] = hit.item
                 }
             }
         }

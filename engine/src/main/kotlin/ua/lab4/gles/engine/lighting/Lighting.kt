@@ -33,21 +33,22 @@ data class Lighting(
 
         /**
          * Pyramid: the assignment's 0.3 / 0.4 / 0.3 with p = 200 and F(D) = 1/(1 + D²); the light has intensity
-         * 4 so that the attenuated scene, about 1.5 units from the light, is not dim and the highlights stand out.
+         * 5 so that the attenuated scene, about 1.5 units from the light, is not dim and the highlights stand out.
          */
         val PYRAMID = Lighting(
             LightingVariant.FULL_PHONG_ATTENUATED, ka = 0.3f, kd = 0.4f, ks = 0.3f, shininess = 200f,
-            attenuation = 1f, lightColor = Vector3f(4f),
+            attenuation = 1f, lightColor = Vector3f(5f),
         )
 
         /**
          * Nine Cubes: ambient fades with the distance too, F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp). From the start view the
-         * nearest cube face is about 6.5 units from the eye (= the light) and the farthest about 13.8: kq = 0.06
-         * gives F = 0.28 and 0.08, and a light of intensity 2.6 turns that into a bright near cube and a dark far one.
+         * nearest cube face is about 5.6 units from the eye (= the light) and the farthest about 12.5: kq = 0.1
+         * gives F = 0.24 and 0.06, and a light of intensity 3.6 turns that into a bright near cube and a dark far one
+         * (F alone 4 times less; the rendered lit faces differ about 6 times, SceneRenderTest).
          */
         val NINE_CUBES = Lighting(
-            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 0.06f,
-            lightColor = Vector3f(2.6f), ambientColor = Vector3f(2.6f),
+            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 0.1f,
+            lightColor = Vector3f(3.6f), ambientColor = Vector3f(3.6f),
         )
     }
 }

@@ -10,7 +10,8 @@ import ua.lab4.gles.engine.lighting.Lighting
 /**
  * Nine Cubes: 27 cubes in a 3 × 3 × 3 grid, no chessboard; the light sits at the eye and is not drawn; touch flies
  * the camera ([FlightController]). Ambient fades with distance too (Lighting.NINE_CUBES), so near cubes are bright
- * and far ones go dark. The start view looks at the grid's centre obliquely, so all 27 cubes are visible.
+ * and far ones go dark. The start view looks at the grid's centre from a direction chosen (by ray casting) so that
+ * no cube hides another: all 27 are visible.
  */
 class NineCubesScene : Scene(Mode.NINE_CUBES, Lighting.NINE_CUBES) {
     private val flightCamera = FlightCamera(START_EYE).apply { lookAt(START_EYE, Vector3f(0f)) }
@@ -37,9 +38,9 @@ class NineCubesScene : Scene(Mode.NINE_CUBES, Lighting.NINE_CUBES) {
 
     companion object {
         /** Distance between neighbouring cube centres. */
-        const val SPACING = 2.2f
-        const val HALF_SIZE = 0.5f
-        val START_EYE: Vector3fc = Vector3f(4.0f, 3.4f, 8.8f)
+        const val SPACING = 2.4f
+        const val HALF_SIZE = 0.4f
+        val START_EYE: Vector3fc = Vector3f(1.7f, 3.7f, 8.25f)
 
         /** Cube centres, x fastest, then y, then z, from (-SPACING, -SPACING, -SPACING). */
         val CENTERS: List<Vector3fc> = (0 until 27).map { i ->

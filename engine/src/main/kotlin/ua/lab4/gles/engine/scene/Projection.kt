@@ -9,7 +9,7 @@ import kotlin.math.tan
  * NARROWER side of the screen, so a scene framed for a square fits a phone in portrait and in landscape alike.
  */
 object Projection {
-    const val MIN_FOV_DEGREES = 50f
+    const val MIN_FOV_DEGREES = 60f
     const val NEAR = 0.1f
     const val FAR = 100f
 

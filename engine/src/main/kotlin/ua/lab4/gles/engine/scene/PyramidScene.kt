@@ -7,10 +7,11 @@ import ua.lab4.gles.engine.lighting.Lighting
 
 /**
  * Pyramid: a pyramid turning about the vertical (y) axis at [SPEED_RADIANS_PER_SECOND] above an 8 × 8 chessboard,
- * full Phong with attenuation. The light starts in front of and above the pyramid, between it and the viewer, so
- * every side face passes through the mirror direction as it turns and shows a highlight.
+ * full Phong with attenuation. The light starts in front of, above and a little right of the pyramid, between it
+ * and the viewer (found by sweeping light positions through the formula): each side face passes through the
+ * mirror direction as it turns, a bright highlight runs along its lower edge about 0.2 s after it faces the viewer.
  */
-class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(0.3f, 2.1f, 1.6f), BOX) {
+class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(0.5f, 1.8f, 1.1f), BOX) {
     /** The turning pyramid (drawn last, after the board). */
     val pyramid = SceneObject(PYRAMID, Vector3f(0.9f, 0.3f, 0.2f))
 
