@@ -12,6 +12,11 @@
   </parent>
   <artifactId>lab4-desktop</artifactId>
 
+  <properties>
+    <!-- -Dlab4.updateGoldens=true rewrites the golden PNGs (GoldenImageTest) -->
+    <lab4.updateGoldens>false</lab4.updateGoldens>
+  </properties>
+
   <dependencies>
     <dependency>
       <groupId>ua.lab4.gles</groupId>
@@ -72,6 +77,8 @@
           </environmentVariables>
           <systemPropertyVariables>
             <lab4.testOutput>${project.build.directory}/render-test</lab4.testOutput>
+            <lab4.goldenDir>${project.basedir}/src/test/resources/golden</lab4.goldenDir>
+            <lab4.updateGoldens>${lab4.updateGoldens}</lab4.updateGoldens>
           </systemPropertyVariables>
         </configuration>
       </plugin>
