@@ -1,0 +1,94 @@
+@file:JvmName("PreviewMain")
+
+package ua.lab4.gles.desktop
+
+import org.lwjgl.glfw.GLFW.GLFW_CLIENT_API
+import org.lwjgl.glfw.GLFW.GLFW_CONTEXT_CREATION_API
+import org.lwjgl.glfw.GLFW.GLFW_CONTEXT_VERSION_MAJOR
+import org.lwjgl.glfw.GLFW.GLFW_CONTEXT_VERSION_MINOR
+import org.lwjgl.glfw.GLFW.GLFW_DEPTH_BITS
+import org.lwjgl.glfw.GLFW.GLFW_EGL_CONTEXT_API
+import org.lwjgl.glfw.GLFW.GLFW_OPENGL_ES_API
+import org.lwjgl.glfw.GLFW.GLFW_PLATFORM
+import org.lwjgl.glfw.GLFW.GLFW_PLATFORM_X11
+import org.lwjgl.glfw.GLFW.glfwCreateWindow
+import org.lwjgl.glfw.GLFW.glfwDefaultWindowHints
+import org.lwjgl.glfw.GLFW.glfwDestroyWindow
+import org.lwjgl.glfw.GLFW.glfwGetFramebufferSize
+import org.lwjgl.glfw.GLFW.glfwInit
+import org.lwjgl.glfw.GLFW.glfwInitHint
+import org.lwjgl.glfw.GLFW.glfwMakeContextCurrent
+import org.lwjgl.glfw.GLFW.glfwPollEvents
+import org.lwjgl.glfw.GLFW.glfwSwapBuffers
+import org.lwjgl.glfw.GLFW.glfwSwapInterval
+import org.lwjgl.glfw.GLFW.glfwTerminate
+import org.lwjgl.glfw.GLFW.glfwWaitEventsTimeout
+import org.lwjgl.glfw.GLFW.glfwWindowHint
+import org.lwjgl.glfw.GLFW.glfwWindowShouldClose
+import org.lwjgl.glfw.GLFWErrorCallback
+import org.lwjgl.opengles.GLES
+import org.lwjgl.system.MemoryStack
+import ua.lab4.gles.engine.gl.CheckedGl
+import ua.lab4.gles.engine.render.LightingRenderer
+import ua.lab4.gles.engine.scene.AnimationClock
+import kotlin.system.exitProcess
+
+/**
+ * `./lab4 preview`: the app's renderer in a desktop window (GLFW, OpenGL ES 3.2 through EGL). The mouse plays the
+ * touch screen ([MouseTouch]); keys 1-4 pick the mode; Esc quits. Like the app, it redraws continuously only in
+ * Pyramid mode and otherwise after input. Main thread only (it is this program's GL thread).
+ */
+fun main() {
+    if (System.getenv("DISPLAY").isNullOrEmpty() && System.getenv("WAYLAND_DISPLAY").isNullOrEmpty()) {
+        println("preview needs a display (none found): try `xvfb-run -a ./lab4 preview`, or `./lab4 shots` for PNGs")
+        exitProcess(1)
+    }
+    GLFWErrorCallback.createPrint(System.err).set()
+    if (!System.getenv("DISPLAY").isNullOrEmpty()) glfwInitHint(GLFW_PLATFORM, GLFW_PLATFORM_X11)
+    if (!glfwInit()) {
+        println("preview could not open the display: try `xvfb-run -a ./lab4 preview`, or `./lab4 shots` for PNGs")
+        exitProcess(1)
+    }
+    glfwDefaultWindowHints()
+    glfwWindowHint(GLFW_CLIENT_API, GLFW_OPENGL_ES_API)
+    glfwWindowHint(GLFW_CONTEXT_CREATION_API, GLFW_EGL_CONTEXT_API)
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3)
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 2)
+    glfwWindowHint(GLFW_DEPTH_BITS, 24)
+    val window = glfwCreateWindow(WIDTH, HEIGHT, "Lab4_GLES", 0L, 0L)
+    if (window == 0L) {
+        println("preview could not create an OpenGL ES 3.2 window (Mesa's libegl1 and libgles2 installed?)")
+        glfwTerminate()
+        exitProcess(1)
+    }
+    glfwMakeContextCurrent(window)
+    GLES.createCapabilities()
+    glfwSwapInterval(1)
+
+    val renderer = LightingRenderer(CheckedGl(LwjglGl()))
+    val clock = AnimationClock().apply { resume() }
+    val input = MouseTouch(window, renderer.lab)
+    renderer.onSurfaceCreated()
+    renderer.failure?.let { System.err.println("shaders failed: $it") }
+    MemoryStack.stackPush().use { stack ->
+        val w = stack.mallocInt(1)
+        val h = stack.mallocInt(1)
+        glfwGetFramebufferSize(window, w, h)
+        renderer.onSurfaceChanged(w[0], h[0])
+    }
+    input.onResize = { w, h -> renderer.onSurfaceChanged(w, h) }
+    input.install()
+
+    while (!glfwWindowShouldClose(window)) {
+        renderer.drawFrame(clock.elapsedSeconds())
+        glfwSwapBuffers(window)
+        if (renderer.lab.scene.animates) glfwPollEvents() else glfwWaitEventsTimeout(IDLE_WAIT_SECONDS)
+    }
+    renderer.release()
+    glfwDestroyWindow(window)
+    glfwTerminate()
+}
+
+private const val WIDTH = 540
+private const val HEIGHT = 960
+private const val IDLE_WAIT_SECONDS = 0.5
