@@ -29,7 +29,7 @@ data class ShotsOptions(
     val width: Int = 1080,
     val height: Int = 2400,
     val light: List<Float>? = null,
-    val time: Float = 1f,
+    val time: Float = 0.2f,
 ) {
     companion object {
         /** Parses [args]; throws IllegalArgumentException with a readable message. */
