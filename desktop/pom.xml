@@ -71,6 +71,19 @@
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
+        <executions>
+          <!-- The same shaders on a real OpenGL ES 3.0 driver (Mesa capped at 3.0). -->
+          <execution>
+            <id>gles-3.0</id>
+            <goals><goal>test</goal></goals>
+            <configuration>
+              <test>Es30CompatibilityTest</test>
+              <environmentVariables>
+                <MESA_GLES_VERSION_OVERRIDE>3.0</MESA_GLES_VERSION_OVERRIDE>
+              </environmentVariables>
+            </configuration>
+          </execution>
+        </executions>
         <configuration>
           <environmentVariables>
             <LIBGL_ALWAYS_SOFTWARE>1</LIBGL_ALWAYS_SOFTWARE>

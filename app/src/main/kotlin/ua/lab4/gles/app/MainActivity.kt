@@ -23,7 +23,7 @@ import ua.lab4.gles.engine.scene.Mode
  */
 class MainActivity : Activity() {
     /** Animation time for the Pyramid; runs only while the activity is resumed. */
-    private val clock = AnimationClock()
+    val clock = AnimationClock()
 
     /** The GL view, or null on a device without OpenGL ES 3. */
     var glView: LabSurfaceView? = null
@@ -35,6 +35,9 @@ class MainActivity : Activity() {
 
     /** The options menu once created, so the checked item can follow the mode. */
     private var modeMenu: Menu? = null
+
+    /** Why the shaders could not be built on this device, once known; it stays on screen in every mode. */
+    private var failure: String? = null
 
     /** The mode shown (the UI thread's copy; the engine's is on the GL thread). */
     var mode: Mode = Mode.DIFFUSE
@@ -78,7 +81,10 @@ class MainActivity : Activity() {
         val debuggable = applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
         val gl = if (debuggable) CheckedGl(AndroidGl()) else AndroidGl()
         val view = LabSurfaceView(this, LightingRenderer(gl, lab), clock) { message ->
-            runOnUiThread { overlay.text = getString(R.string.render_failed, message) }
+            runOnUiThread {
+                failure = message
+                showHint()
+            }
         }
         glView = view
         return view
@@ -96,9 +102,13 @@ class MainActivity : Activity() {
         mode = newMode
         val ui = ModeUi.of(newMode)
         title = getString(ui.title)
-        overlay.setText(ui.hint)
+        showHint()
         glView?.showMode(newMode)
         modeMenu?.let(::checkCurrentMode)
+    }
+
+    private fun showHint() {
+        overlay.text = failure?.let { getString(R.string.render_failed, it) } ?: getString(ModeUi.of(mode).hint)
     }
 
     /** Checks the current mode's item; the menu's single-choice group unchecks the others. */

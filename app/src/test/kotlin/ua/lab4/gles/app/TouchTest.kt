@@ -6,6 +6,8 @@ import org.junit.Assert.assertEquals
 import org.junit.Assert.assertNotEquals
 import org.junit.Assert.assertTrue
 import org.junit.Test
+import java.util.concurrent.CountDownLatch
+import java.util.concurrent.TimeUnit
 import org.junit.runner.RunWith
 import org.robolectric.Robolectric
 import org.robolectric.RobolectricTestRunner
@@ -60,6 +62,28 @@ class TouchTest {
             view.dispatchTouchEvent(event(MotionEvent.ACTION_CANCEL, 500f to 1150f))
             view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, 100f to 100f)) // stray move after cancel: a new gesture
             assertEquals(placed.y, light().y, 1e-6f)
+        }
+    }
+
+    @Test
+    fun `touch is applied on the GL thread, never on the UI thread`() {
+        Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
+            val view = c.get().glView!!
+            val lab = view.engine.lab
+            view.onGlThread { lab.resize(1080, 2400) }
+            val gate = CountDownLatch(1)
+            val glThreadBlocked = CountDownLatch(1)
+            view.queueEvent {
+                glThreadBlocked.countDown()
+                gate.await(10, TimeUnit.SECONDS)
+            }
+            assertTrue(glThreadBlocked.await(10, TimeUnit.SECONDS))
+            val before = Vector3f(lab.scene.light) // safe: the GL thread is parked
+            view.dispatchTouchEvent(event(MotionEvent.ACTION_DOWN, 500f to 1150f))
+            view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, 600f to 1250f))
+            assertEquals("nothing applied while the GL thread is busy", before, Vector3f(lab.scene.light))
+            gate.countDown()
+            assertNotEquals(before, view.onGlThread { Vector3f(lab.scene.light) })
         }
     }
 
