@@ -16,6 +16,10 @@ import java.util.zip.ZipFile
 class ApkIT {
     private val dir = File(System.getProperty("lab4.apkDir") ?: "target/android")
 
+    @org.junit.jupiter.api.BeforeEach
+    fun onlyAfterMavenPackaging() =
+        org.junit.jupiter.api.Assumptions.assumeTrue(System.getProperty("lab4.apkDir") != null, "run by Maven failsafe after packaging")
+
     private fun run(vararg command: String): String {
         val process = ProcessBuilder(*command).redirectErrorStream(true).start()
         val output = process.inputStream.bufferedReader().readText()

@@ -79,14 +79,16 @@ class BuildConsistencyTest {
         )) {
             assertTrue(Regex("""$dsl = prop\("$key"\)""").containsMatchIn(app), "app/build.gradle.kts: $dsl must read $key")
         }
-        // What the Maven build put into the manifest it packaged (and Robolectric reads).
-        val merged = File(System.getProperty("lab4.apkDir") ?: "target/android", "AndroidManifest.xml").readText()
+        assertEquals(props["lab4.targetSdk"], props["lab4.compileSdk"], "compileSdk = targetSdk")
+        assertFalse(gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"), "AGP rejects uses-sdk in the manifest")
+        // What the Maven build put into the manifest it packaged (and Robolectric reads); Maven sets lab4.apkDir,
+        // under Gradle (Android Studio) there is no such manifest and this half is skipped.
+        val apkDir = System.getProperty("lab4.apkDir") ?: return
+        val merged = File(apkDir, "AndroidManifest.xml").readText()
         assertTrue(merged.contains("package=\"${props["lab4.applicationId"]}\""), merged)
         assertTrue(merged.contains("android:minSdkVersion=\"${props["lab4.minSdk"]}\""), merged)
         assertTrue(merged.contains("android:targetSdkVersion=\"${props["lab4.targetSdk"]}\""), merged)
         assertTrue(merged.contains("android:versionName=\"${props["lab4.versionName"]}\""), merged)
-        assertEquals(props["lab4.targetSdk"], props["lab4.compileSdk"], "compileSdk = targetSdk")
-        assertFalse(gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"), "AGP rejects uses-sdk in the manifest")
     }
 
     @Test
