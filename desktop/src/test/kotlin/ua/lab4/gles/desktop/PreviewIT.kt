@@ -1,0 +1,98 @@
+package ua.lab4.gles.desktop
+
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.api.Test
+import java.io.File
+import java.util.concurrent.TimeUnit
+import kotlin.math.abs
+
+/**
+ * `./lab4 preview` end to end, as a user would drive it: a virtual X display (Xvfb), the preview window, keys and a
+ * mouse drag sent with xdotool, screenshots of the display with ImageMagick's `import`. Run by failsafe
+ * (`mvn verify`); needs the Debian packages xvfb, xdotool, imagemagick (`./lab4 test` installs them).
+ */
+class PreviewIT {
+    private val processes = mutableListOf<Process>()
+    private lateinit var display: String
+
+    private fun tool(name: String, pkg: String) =
+        listOf("/usr/bin/$name", "/usr/local/bin/$name").firstOrNull { File(it).canExecute() }
+            ?: error("$name not found: install the Debian package $pkg (./lab4 setup)")
+
+    private fun run(vararg command: String): String {
+        val p = ProcessBuilder(*command).redirectErrorStream(true).apply { environment()["DISPLAY"] = display }.start()
+        val out = p.inputStream.bufferedReader().readText()
+        check(p.waitFor(30, TimeUnit.SECONDS)) { "${command[0]} timed out" }
+        return out.trim()
+    }
+
+    private fun <T> poll(what: String, seconds: Int = 20, probe: () -> T?): T {
+        val end = System.nanoTime() + seconds * 1_000_000_000L
+        while (System.nanoTime() < end) {
+            probe()?.let { return it }
+            Thread.sleep(100)
+        }
+        error("timed out after $seconds s waiting for $what")
+    }
+
+    private fun screenshot(name: String): RgbaImage {
+        val file = File(ImageDiff.outputDir, "preview-$name.png").absoluteFile
+        file.parentFile.mkdirs()
+        run(tool("import", "imagemagick"), "-window", "root", file.path)
+        return RgbaImage.loadPng(file)
+    }
+
+    /** Centre of the light point (the light colour, 15 px square) in a screenshot, or null. */
+    private fun lightPoint(image: RgbaImage): Pair<Float, Float>? {
+        val hits = (0 until image.width * image.height).filter { ImageDiff.channelError(image.pixels[it], 0xFFFF8C) <= 2 }
+        if (hits.size < 100) return null
+        val xs = hits.map { it % image.width }
+        val ys = hits.map { it / image.width }
+        return (xs.min() + xs.max() + 1) / 2f to (ys.min() + ys.max() + 1) / 2f
+    }
+
+    @Test
+    fun `keys pick the modes, a drag puts the light under the cursor, Esc quits`() {
+        val xvfb = tool("Xvfb", "xvfb")
+        val xdotool = tool("xdotool", "xdotool")
+        val number = (90..140).first { !File("/tmp/.X$it-lock").exists() }
+        display = ":$number"
+        try {
+            processes += ProcessBuilder(xvfb, display, "-screen", "0", "800x1100x24", "-nolisten", "tcp")
+                .redirectErrorStream(true).redirectOutput(File(ImageDiff.outputDir.apply { mkdirs() }, "xvfb.log")).start()
+            poll("the X display") { if (File("/tmp/.X11-unix/X$number").exists()) true else null }
+            val java = File(System.getProperty("java.home"), "bin/java").path
+            val preview = ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "ua.lab4.gles.desktop.PreviewMain")
+                .redirectErrorStream(true).redirectOutput(File(ImageDiff.outputDir, "preview.log"))
+                .apply { environment()["DISPLAY"] = display }.start()
+            processes += preview
+            val window = poll("the preview window") { run(xdotool, "search", "--name", "Lab4_GLES").lines().firstOrNull { it.isNotBlank() } }
+            fun title() = run(xdotool, "getwindowname", window)
+            poll("the Diffuse title") { title().takeIf { it.contains("Diffuse lighting") } }
+
+            run(xdotool, "mousemove", "270", "480")
+            for ((key, name) in listOf("2" to "Specular lighting", "3" to "Pyramid", "4" to "Nine Cubes", "1" to "Diffuse lighting")) {
+                run(xdotool, "key", key)
+                poll("key $key -> $name") { title().takeIf { it.contains(name) } }
+            }
+            assertTrue(title().contains("drag: move light"), title())
+
+            val start = poll("the light point") { lightPoint(screenshot("start")) }
+            run(xdotool, "mousemove", "270", "480", "mousedown", "1")
+            for (step in 1..4) run(xdotool, "mousemove", "${270 + 20 * step}", "${480 + 20 * step}")
+            run(xdotool, "mouseup", "1")
+            val moved = poll("the light to follow the drag") {
+                lightPoint(screenshot("dragged"))?.takeIf { abs(it.first - start.first) > 5f }
+            }
+            assertEquals(350f, moved.first, 3f, "light point x under the cursor (window at the display's origin)")
+            assertEquals(560f, moved.second, 3f, "light point y under the cursor")
+
+            run(xdotool, "key", "Escape")
+            assertTrue(preview.waitFor(10, TimeUnit.SECONDS), "Esc closes the preview")
+            assertEquals(0, preview.exitValue())
+        } finally {
+            processes.asReversed().forEach { it.destroy(); it.waitFor(5, TimeUnit.SECONDS) }
+        }
+    }
+}
