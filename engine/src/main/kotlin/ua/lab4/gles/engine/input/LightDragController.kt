@@ -26,6 +26,9 @@ class LightDragController(
     private val offset = Vector3f()
     private val before = Vector3f()
 
+    /** Whether [offset] is valid for the current one-finger drag. */
+    private var anchored = false
+
     init {
         box.clamp(light)
     }
@@ -34,36 +37,30 @@ class LightDragController(
      * One touch sample: centroid ([x], [y]) in pixels (origin top-left) of the [pointerCount] fingers down after
      * the event, for a [width] × [height] view seen through [viewProjection]. Returns true when the light moved.
      */
-    @Suppress("LongParameterList")
+    @Suppress("LongParameterList", "ReturnCount")
     fun touch(x: Float, y: Float, pointerCount: Int, width: Int, height: Int, viewProjection: Matrix4fc): Boolean {
         val step = tracker.update(x, y, pointerCount)
+        if (step == DragTracker.Step.IGNORED || step == DragTracker.Step.ENDED) return false
         before.set(light)
-        when {
-            step == DragTracker.Step.IGNORED || step == DragTracker.Step.ENDED -> return false
-            tracker.pointers == 1 && step == DragTracker.Step.STARTED -> {
-                if (tracker.previousPointers == 0) {
-                    offset.zero()
-                } else if (ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) {
-                    offset.set(light).sub(hit)
-                    return false
-                }
-                placeUnder(x, y, width, height, viewProjection)
+        if (tracker.pointers == 1) {
+            if (step == DragTracker.Step.STARTED) {
+                // A fresh touch puts the light under the finger; a finger left over from a two-finger gesture
+                // drags it relatively from where it is, anchored at the first sample that hits the plane.
+                anchored = tracker.previousPointers == 0
+                offset.zero()
             }
-            tracker.pointers == 1 -> placeUnder(x, y, width, height, viewProjection)
-            step == DragTracker.Step.MOVED -> {
-                light.y -= tracker.dy / height.coerceAtLeast(1) * heightPerScreen
-                box.clamp(light)
+            if (!ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) return false
+            if (!anchored) {
+                offset.set(light).sub(hit)
+                anchored = true
+                return false
             }
-            else -> return false
-        }
-        return before != light
-    }
-
-    private fun placeUnder(x: Float, y: Float, width: Int, height: Int, viewProjection: Matrix4fc) {
-        if (ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) {
             light.set(hit.x + offset.x, light.y, hit.z + offset.z)
-            box.clamp(light)
+        } else if (step == DragTracker.Step.MOVED) {
+            light.y -= tracker.dy / height.coerceAtLeast(1) * heightPerScreen
         }
+        box.clamp(light)
+        return before != light
     }
 
     /** Sets the light (restoring saved state); non-finite values are ignored, the rest clamped into the box. */
