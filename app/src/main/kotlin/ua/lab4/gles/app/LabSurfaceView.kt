@@ -62,7 +62,7 @@ class LabSurfaceView(
     override fun performClick(): Boolean = super.performClick()
 
     /** RENDERMODE_CONTINUOUSLY for animated scenes (Pyramid), RENDERMODE_WHEN_DIRTY for the rest. */
-    fun renderModeFor(mode: Mode): Int =
+    private fun renderModeFor(mode: Mode): Int =
         if (engine.lab.scenes.getValue(mode).animates) RENDERMODE_CONTINUOUSLY else RENDERMODE_WHEN_DIRTY
 
     private companion object {

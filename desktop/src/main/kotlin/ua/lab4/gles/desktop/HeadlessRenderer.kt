@@ -16,11 +16,10 @@ class HeadlessRenderer(
     val height: Int,
     highPrecision: Boolean = false,
     checked: Boolean = true,
-    glWrapper: (Gl) -> Gl = { it },
 ) : AutoCloseable {
     val context = HeadlessContext()
     private val target = OffscreenTarget(width, height)
-    private val gl: Gl = glWrapper(LwjglGl()).let { if (checked) CheckedGl(it) else it }
+    private val gl: Gl = if (checked) CheckedGl(LwjglGl()) else LwjglGl()
 
     /** The renderer under test; its [LightingRenderer.lab] holds the scenes. */
     val renderer = LightingRenderer(gl, LightingLab(), highPrecision)

@@ -29,9 +29,7 @@ object GlConstants {
     const val GL_CULL_FACE = 0x0B44
     const val GL_BACK = 0x0405
     const val GL_CW = 0x0900
-    const val GL_CCW = 0x0901
     const val GL_LESS = 0x0201
-    const val GL_LEQUAL = 0x0203
 
     /** A readable name for an error code from glGetError, e.g. "GL_INVALID_OPERATION (0x502)". */
     fun errorName(code: Int): String {
