@@ -74,7 +74,6 @@ class RecordingGl : Gl {
     }
     override fun glClear(mask: Int) = rec("glClear")
     override fun glEnable(cap: Int) = rec("glEnable")
-    override fun glDisable(cap: Int) = rec("glDisable")
     override fun glFrontFace(mode: Int) {
         rec("glFrontFace")
         frontFace = mode
