@@ -50,6 +50,7 @@ package_apk() {
   local dex=$1 name=$2 work="$OUT_DIR/$2"
   rm -f "$work"-*.apk
   cp "$OUT_DIR/resources.ap_" "$work-unaligned.apk"
+  touch -t 198001010000 "$dex"/classes*.dex  # fixed timestamps: the same sources give the same APK bytes
   (cd "$dex" && zip -X -q "$work-unaligned.apk" classes*.dex)
   (cd "$OUT_DIR/javares" && zip -X -q -r "$work-unaligned.apk" .)
   zipalign -f -p 4 "$work-unaligned.apk" "$work-aligned.apk"
