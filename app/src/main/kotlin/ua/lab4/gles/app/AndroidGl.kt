@@ -1,8 +1,8 @@
 package ua.lab4.gles.app
 
 import android.opengl.GLES32
-import ua.lab4.gles.engine.gl.Gl
 import java.nio.FloatBuffer
+import ua.lab4.gles.engine.gl.Gl
 
 /** The engine's [Gl] on Android's GLES32: one-line delegation per call. GL thread only. */
 @Suppress("TooManyFunctions")
@@ -44,7 +44,14 @@ class AndroidGl : Gl {
     override fun glBufferData(target: Int, data: FloatBuffer, usage: Int) =
         GLES32.glBufferData(target, data.remaining() * Float.SIZE_BYTES, data, usage)
     override fun glDeleteBuffer(buffer: Int) = GLES32.glDeleteBuffers(1, one.also { it[0] = buffer }, 0)
-    override fun glVertexAttribPointer(index: Int, size: Int, type: Int, normalized: Boolean, stride: Int, offset: Int) =
+    override fun glVertexAttribPointer(
+        index: Int,
+        size: Int,
+        type: Int,
+        normalized: Boolean,
+        stride: Int,
+        offset: Int
+    ) =
         GLES32.glVertexAttribPointer(index, size, type, normalized, stride, offset)
     override fun glEnableVertexAttribArray(index: Int) = GLES32.glEnableVertexAttribArray(index)
 

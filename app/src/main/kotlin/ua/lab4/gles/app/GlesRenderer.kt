@@ -1,10 +1,10 @@
 package ua.lab4.gles.app
 
 import android.opengl.GLSurfaceView
-import ua.lab4.gles.engine.render.LightingRenderer
-import ua.lab4.gles.engine.scene.AnimationClock
 import javax.microedition.khronos.egl.EGLConfig
 import javax.microedition.khronos.opengles.GL10
+import ua.lab4.gles.engine.render.LightingRenderer
+import ua.lab4.gles.engine.scene.AnimationClock
 
 /**
  * GLSurfaceView.Renderer that forwards to the engine's [LightingRenderer]. onSurfaceCreated runs on every new EGL
@@ -14,7 +14,7 @@ import javax.microedition.khronos.opengles.GL10
 class GlesRenderer(
     val engine: LightingRenderer,
     private val clock: AnimationClock,
-    private val onFailure: (String) -> Unit,
+    private val onFailure: (String) -> Unit
 ) : GLSurfaceView.Renderer {
     override fun onSurfaceCreated(unused: GL10?, config: EGLConfig?) {
         engine.onSurfaceCreated()

@@ -21,7 +21,7 @@ class LabSurfaceView(
     /** Owned by the GL thread once rendering starts. */
     val engine: LightingRenderer,
     clock: AnimationClock,
-    onFailure: (String) -> Unit,
+    onFailure: (String) -> Unit
 ) : GLSurfaceView(context) {
     /** The engine state after the last change, for onSaveInstanceState (written on the GL thread). */
     @Volatile

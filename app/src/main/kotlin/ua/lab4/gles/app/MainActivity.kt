@@ -110,7 +110,8 @@ class MainActivity : Activity() {
     /** The overlay: the mode's name, formula and gestures, or why nothing can be drawn. */
     private fun showHint() {
         val ui = ModeUi.of(mode)
-        overlay.text = failure?.let { getString(R.string.render_failed, it) } ?: "${getString(ui.title)}\n${getString(ui.hint)}"
+        overlay.text =
+            failure?.let { getString(R.string.render_failed, it) } ?: "${getString(ui.title)}\n${getString(ui.hint)}"
     }
 
     /** Checks the current mode's item; the menu's single-choice group unchecks the others. */

@@ -8,7 +8,7 @@ enum class ModeUi(val mode: Mode, val menuId: Int, val title: Int, val hint: Int
     DIFFUSE(Mode.DIFFUSE, R.id.mode_diffuse, R.string.mode_diffuse, R.string.hint_diffuse),
     SPECULAR(Mode.SPECULAR, R.id.mode_specular, R.string.mode_specular, R.string.hint_specular),
     PYRAMID(Mode.PYRAMID, R.id.mode_pyramid, R.string.mode_pyramid, R.string.hint_pyramid),
-    NINE_CUBES(Mode.NINE_CUBES, R.id.mode_nine_cubes, R.string.mode_nine_cubes, R.string.hint_nine_cubes),
+    NINE_CUBES(Mode.NINE_CUBES, R.id.mode_nine_cubes, R.string.mode_nine_cubes, R.string.hint_nine_cubes)
     ;
 
     companion object {

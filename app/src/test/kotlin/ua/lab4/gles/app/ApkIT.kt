@@ -1,12 +1,12 @@
 package ua.lab4.gles.app
 
+import java.io.File
+import java.util.concurrent.TimeUnit
+import java.util.zip.ZipFile
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.ValueSource
-import java.io.File
-import java.util.concurrent.TimeUnit
-import java.util.zip.ZipFile
 
 /**
  * Checks the APKs Maven packaged (run by failsafe after `package`): signed, aligned, the manifest a launcher and
@@ -18,7 +18,10 @@ class ApkIT {
 
     @org.junit.jupiter.api.BeforeEach
     fun onlyAfterMavenPackaging() =
-        org.junit.jupiter.api.Assumptions.assumeTrue(System.getProperty("lab4.apkDir") != null, "run by Maven failsafe after packaging")
+        org.junit.jupiter.api.Assumptions.assumeTrue(
+            System.getProperty("lab4.apkDir") != null,
+            "run by Maven failsafe after packaging"
+        )
 
     private fun run(vararg command: String): String {
         val process = ProcessBuilder(*command).redirectErrorStream(true).start()
@@ -52,11 +55,15 @@ class ApkIT {
         for (cls in listOf("Lua/lab4/gles/app/MainActivity;", "Lua/lab4/gles/app/GlesRenderer;")) {
             assertTrue(dex.contains("Class descriptor  : '$cls'"), "$kind dex lacks $cls")
         }
-        val renderer = dex.substringAfter("Class descriptor  : 'Lua/lab4/gles/app/GlesRenderer;'").substringBefore("Class descriptor")
+        val renderer = dex.substringAfter(
+            "Class descriptor  : 'Lua/lab4/gles/app/GlesRenderer;'"
+        ).substringBefore("Class descriptor")
         for (method in listOf("onSurfaceCreated", "onSurfaceChanged", "onDrawFrame")) {
             assertTrue(renderer.contains("name          : '$method'"), "$kind GlesRenderer lacks $method")
         }
-        val activity = dex.substringAfter("Class descriptor  : 'Lua/lab4/gles/app/MainActivity;'").substringBefore("Class descriptor")
+        val activity = dex.substringAfter(
+            "Class descriptor  : 'Lua/lab4/gles/app/MainActivity;'"
+        ).substringBefore("Class descriptor")
         assertTrue(activity.contains("name          : 'onCreate'"), "$kind MainActivity lacks onCreate")
     }
 

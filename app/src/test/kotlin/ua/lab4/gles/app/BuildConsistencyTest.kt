@@ -1,14 +1,14 @@
 package ua.lab4.gles.app
 
+import java.io.File
+import java.util.Properties
+import javax.xml.parsers.DocumentBuilderFactory
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertFalse
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.tomlj.Toml
 import org.w3c.dom.Element
-import java.io.File
-import java.util.Properties
-import javax.xml.parsers.DocumentBuilderFactory
 
 /**
  * The Gradle files (for Android Studio, not run here) and the Maven build (run here) must agree on modules,
@@ -22,7 +22,9 @@ class BuildConsistencyTest {
         DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(File(root, path)).documentElement
 
     private fun Element.children(name: String): List<Element> =
-        (0 until childNodes.length).map { childNodes.item(it) }.filterIsInstance<Element>().filter { it.tagName == name }
+        (0 until childNodes.length).map {
+            childNodes.item(it)
+        }.filterIsInstance<Element>().filter { it.tagName == name }
 
     private fun Element.child(name: String): Element? = children(name).firstOrNull()
     private fun Element.text(name: String): String? = child(name)?.textContent?.trim()
@@ -33,7 +35,9 @@ class BuildConsistencyTest {
     fun `the same modules in settings_gradle_kts and the Maven reactor`() {
         val maven = pom("pom.xml").child("modules")!!.children("module").map { it.textContent.trim() }
         val include = Regex("""include\(([^)]*)\)""").find(gradle("settings.gradle.kts"))!!.groupValues[1]
-        val gradleModules = Regex("\"(:?[^\"]+)\"").findAll(include).map { it.groupValues[1].removePrefix(":") }.toList()
+        val gradleModules = Regex("\"(:?[^\"]+)\"").findAll(include).map {
+            it.groupValues[1].removePrefix(":")
+        }.toList()
         assertEquals(maven.sorted(), gradleModules.sorted())
         assertTrue(gradle("settings.gradle.kts").contains("rootProject.name = \"Lab4_GLES\""))
         for (m in maven) assertTrue(File(root, "$m/build.gradle.kts").isFile, "$m/build.gradle.kts missing")
@@ -60,7 +64,10 @@ class BuildConsistencyTest {
             val build = pom("$m/pom.xml").child("build")!!
             assertEquals("src/main/kotlin", build.text("sourceDirectory"), "$m main sources")
             assertEquals("src/test/kotlin", build.text("testSourceDirectory"), "$m test sources")
-            assertFalse(gradle("$m/build.gradle.kts").contains("srcDir"), "$m/build.gradle.kts must keep Gradle's defaults")
+            assertFalse(
+                gradle("$m/build.gradle.kts").contains("srcDir"),
+                "$m/build.gradle.kts must keep Gradle's defaults"
+            )
             assertTrue(File(root, "$m/src/main/kotlin").isDirectory)
         }
         assertTrue(File(root, "app/src/main/AndroidManifest.xml").isFile, "AGP's default manifest location")
@@ -73,14 +80,24 @@ class BuildConsistencyTest {
         val props = Properties().apply { File(root, "gradle.properties").reader().use(::load) }
         val app = gradle("app/build.gradle.kts")
         for ((dsl, key) in listOf(
-            "namespace" to "lab4.applicationId", "applicationId" to "lab4.applicationId", "compileSdk" to "lab4.compileSdk",
-            "minSdk" to "lab4.minSdk", "targetSdk" to "lab4.targetSdk", "versionCode" to "lab4.versionCode",
-            "versionName" to "lab4.versionName",
+            "namespace" to "lab4.applicationId",
+            "applicationId" to "lab4.applicationId",
+            "compileSdk" to "lab4.compileSdk",
+            "minSdk" to "lab4.minSdk",
+            "targetSdk" to "lab4.targetSdk",
+            "versionCode" to "lab4.versionCode",
+            "versionName" to "lab4.versionName"
         )) {
-            assertTrue(Regex("""$dsl = prop\("$key"\)""").containsMatchIn(app), "app/build.gradle.kts: $dsl must read $key")
+            assertTrue(
+                Regex("""$dsl = prop\("$key"\)""").containsMatchIn(app),
+                "app/build.gradle.kts: $dsl must read $key"
+            )
         }
         assertEquals(props["lab4.targetSdk"], props["lab4.compileSdk"], "compileSdk = targetSdk")
-        assertFalse(gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"), "AGP rejects uses-sdk in the manifest")
+        assertFalse(
+            gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"),
+            "AGP rejects uses-sdk in the manifest"
+        )
         // What the Maven build put into the manifest it packaged (and Robolectric reads); Maven sets lab4.apkDir,
         // under Gradle (Android Studio) there is no such manifest and this half is skipped.
         val apkDir = System.getProperty("lab4.apkDir") ?: return
@@ -95,7 +112,8 @@ class BuildConsistencyTest {
     fun `each module's libraries are the same in both builds`() {
         val libraries = toml.getTable("libraries")!!
         val aliasOf = libraries.keySet().associateBy { libraries.getString("$it.module")!! }
-        val implicit = setOf("org.jetbrains.kotlin:kotlin-stdlib", "ua.lab4.gles:lab4-engine", "org.robolectric:android-all")
+        val implicit =
+            setOf("org.jetbrains.kotlin:kotlin-stdlib", "ua.lab4.gles:lab4-engine", "org.robolectric:android-all")
         for (m in listOf("engine", "app", "desktop")) {
             val build = gradle("$m/build.gradle.kts")
             val deps = pom("$m/pom.xml").child("dependencies")!!.children("dependency")
@@ -104,10 +122,17 @@ class BuildConsistencyTest {
                 if (coordinates in implicit) continue
                 val alias = aliasOf[coordinates] ?: error("$m: $coordinates has no entry in libs.versions.toml")
                 val accessor = "libs." + alias.replace('-', '.')
-                assertTrue(Regex(Regex.escape(accessor) + "\\b(?!\\.)").containsMatchIn(build), "$m/build.gradle.kts lacks $accessor ($coordinates)")
+                assertTrue(
+                    Regex(Regex.escape(accessor) + "\\b(?!\\.)").containsMatchIn(build),
+                    "$m/build.gradle.kts lacks $accessor ($coordinates)"
+                )
             }
             val usesEngine = deps.any { it.text("artifactId") == "lab4-engine" }
-            assertEquals(usesEngine, build.contains("project(\":engine\")"), "$m depends on the engine in one build only")
+            assertEquals(
+                usesEngine,
+                build.contains("project(\":engine\")"),
+                "$m depends on the engine in one build only"
+            )
         }
     }
 }

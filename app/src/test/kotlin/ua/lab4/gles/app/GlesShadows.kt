@@ -13,12 +13,16 @@ import org.robolectric.shadows.ShadowActivityManager
 @Implements(ActivityManager::class)
 class Es32ActivityManager : ShadowActivityManager() {
     @Implementation
-    override fun getDeviceConfigurationInfo(): ConfigurationInfo = ConfigurationInfo().apply { reqGlEsVersion = 0x30002 }
+    override fun getDeviceConfigurationInfo(): ConfigurationInfo = ConfigurationInfo().apply {
+        reqGlEsVersion = 0x30002
+    }
 }
 
 /** A device that only has OpenGL ES 2. */
 @Implements(ActivityManager::class)
 class Es2OnlyActivityManager : ShadowActivityManager() {
     @Implementation
-    override fun getDeviceConfigurationInfo(): ConfigurationInfo = ConfigurationInfo().apply { reqGlEsVersion = 0x20000 }
+    override fun getDeviceConfigurationInfo(): ConfigurationInfo = ConfigurationInfo().apply {
+        reqGlEsVersion = 0x20000
+    }
 }

@@ -38,7 +38,10 @@ class LifecycleTest {
         val saved = controller.get().clock.elapsedSeconds()
         controller.resume()
         controller.recreate()
-        assertTrue("time restored: ${controller.get().clock.elapsedSeconds()} >= $saved", controller.get().clock.elapsedSeconds() >= saved)
+        assertTrue(
+            "time restored: ${controller.get().clock.elapsedSeconds()} >= $saved",
+            controller.get().clock.elapsedSeconds() >= saved
+        )
         controller.pause().stop().destroy()
     }
 }

@@ -35,7 +35,10 @@ class MenuTest {
     @Config(qualifiers = "uk")
     fun `four modes in Ukrainian, and the overlay too`() {
         started().use { c ->
-            assertEquals(listOf("Дифузне освітлення", "Дзеркальне освітлення", "Піраміда", "Дев'ять кубів"), titles(c.get()))
+            assertEquals(
+                listOf("Дифузне освітлення", "Дзеркальне освітлення", "Піраміда", "Дев'ять кубів"),
+                titles(c.get())
+            )
             assertTrue(c.get().overlay.text.toString().startsWith("Дифузне освітлення\nФонова + дифузна"))
         }
     }
@@ -54,9 +57,18 @@ class MenuTest {
                 for (other in ModeUi.entries) {
                     assertEquals("${other.mode} checked?", other == ui, menu.findItem(other.menuId).isChecked)
                 }
-                val expected = if (ui.mode == Mode.PYRAMID) GLSurfaceView.RENDERMODE_CONTINUOUSLY else GLSurfaceView.RENDERMODE_WHEN_DIRTY
+                val expected = if (ui.mode ==
+                    Mode.PYRAMID
+                ) {
+                    GLSurfaceView.RENDERMODE_CONTINUOUSLY
+                } else {
+                    GLSurfaceView.RENDERMODE_WHEN_DIRTY
+                }
                 assertEquals("render mode of ${ui.mode}", expected, view.renderMode)
-                assertEquals(activity.getString(ui.title) + "\n" + activity.getString(ui.hint), activity.overlay.text.toString())
+                assertEquals(
+                    activity.getString(ui.title) + "\n" + activity.getString(ui.hint),
+                    activity.overlay.text.toString()
+                )
                 assertEquals(activity.getString(ui.title), activity.title.toString())
             }
         }

@@ -34,11 +34,18 @@ class SavedStateTest {
         assertEquals(Mode.NINE_CUBES, second.mode)
         assertEquals(Mode.NINE_CUBES, restored.mode)
         for (mode in Mode.entries) {
-            assertArrayEquals("$mode state", expected.sceneStates.getValue(mode), restored.sceneStates.getValue(mode), 0f)
+            assertArrayEquals(
+                "$mode state",
+                expected.sceneStates.getValue(mode),
+                restored.sceneStates.getValue(mode),
+                0f
+            )
         }
         val fresh = LightingLab().snapshot()
         assertFalse(fresh.sceneStates.getValue(Mode.DIFFUSE).contentEquals(restored.sceneStates.getValue(Mode.DIFFUSE)))
-        assertFalse(fresh.sceneStates.getValue(Mode.NINE_CUBES).contentEquals(restored.sceneStates.getValue(Mode.NINE_CUBES)))
+        assertFalse(
+            fresh.sceneStates.getValue(Mode.NINE_CUBES).contentEquals(restored.sceneStates.getValue(Mode.NINE_CUBES))
+        )
         controller.pause().stop().destroy()
     }
 

@@ -1,13 +1,13 @@
 package ua.lab4.gles.app
 
 import android.view.MotionEvent
+import java.util.concurrent.CountDownLatch
+import java.util.concurrent.TimeUnit
 import org.joml.Vector3f
 import org.junit.Assert.assertEquals
 import org.junit.Assert.assertNotEquals
 import org.junit.Assert.assertTrue
 import org.junit.Test
-import java.util.concurrent.CountDownLatch
-import java.util.concurrent.TimeUnit
 import org.junit.runner.RunWith
 import org.robolectric.Robolectric
 import org.robolectric.RobolectricTestRunner
@@ -32,7 +32,9 @@ class TouchTest {
             view.onGlThread { lab.resize(1080, 2400) } // what onSurfaceChanged does on a device
             fun light() = view.onGlThread { Vector3f(lab.scene.light) }
             fun lightOnScreen() = view.onGlThread {
-                FloatArray(2).also { ScreenRay().project(lab.viewProjection, Vector3f(lab.scene.light), 1080, 2400, it) }
+                FloatArray(2).also {
+                    ScreenRay().project(lab.viewProjection, Vector3f(lab.scene.light), 1080, 2400, it)
+                }
             }
             val glThread = view.onGlThread { Thread.currentThread() }
             assertNotEquals("the GL thread is not the test's main thread", Thread.currentThread(), glThread)
@@ -60,7 +62,8 @@ class TouchTest {
             view.dispatchTouchEvent(event(MotionEvent.ACTION_DOWN, 500f to 1150f))
             val placed = light()
             view.dispatchTouchEvent(event(MotionEvent.ACTION_CANCEL, 500f to 1150f))
-            view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, 100f to 100f)) // stray move after cancel: a new gesture
+            // A stray move after the cancel starts a new gesture; the light keeps its height.
+            view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, 100f to 100f))
             assertEquals(placed.y, light().y, 1e-6f)
         }
     }

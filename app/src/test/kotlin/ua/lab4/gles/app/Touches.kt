@@ -25,7 +25,7 @@ class Touches {
         val fullAction = action or (index shl MotionEvent.ACTION_POINTER_INDEX_SHIFT)
         time += FRAME_MS
         return MotionEvent.obtain(
-            0, time, fullAction, points.size, props.toTypedArray(), coords.toTypedArray(), 0, 0, 1f, 1f, 0, 0, 0, 0,
+            0, time, fullAction, points.size, props.toTypedArray(), coords.toTypedArray(), 0, 0, 1f, 1f, 0, 0, 0, 0
         )
     }
 
@@ -34,7 +34,12 @@ class Touches {
         view.dispatchTouchEvent(event(MotionEvent.ACTION_DOWN, from))
         for (step in 1..STEPS) {
             val f = step.toFloat() / STEPS
-            view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, (from.first + (to.first - from.first) * f) to (from.second + (to.second - from.second) * f)))
+            view.dispatchTouchEvent(
+                event(
+                    MotionEvent.ACTION_MOVE,
+                    (from.first + (to.first - from.first) * f) to (from.second + (to.second - from.second) * f)
+                )
+            )
         }
         view.dispatchTouchEvent(event(MotionEvent.ACTION_UP, to))
     }

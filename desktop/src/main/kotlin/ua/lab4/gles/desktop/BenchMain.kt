@@ -2,10 +2,10 @@
 
 package ua.lab4.gles.desktop
 
-import org.lwjgl.opengles.GLES30
-import ua.lab4.gles.engine.scene.Mode
 import java.util.Locale
 import kotlin.system.exitProcess
+import org.lwjgl.opengles.GLES30
+import ua.lab4.gles.engine.scene.Mode
 
 private const val USAGE = """usage: ./lab4 bench [--size WxH] [--frames N]
 Draws each mode headless on Mesa (llvmpipe, CPU) without GL error checks, glFinish after every frame, and prints
@@ -22,12 +22,18 @@ fun main(args: Array<String>) {
             when (args[i]) {
                 "--size" -> {
                     val parts = args.getOrNull(++i)?.lowercase()?.split("x")?.map { it.toIntOrNull() }
-                    require(parts != null && parts.size == 2 && parts.all { it != null && it in 16..8192 }) { "--size wants WxH" }
+                    require(
+                        parts != null && parts.size == 2 && parts.all {
+                            it != null && it in 16..8192
+                        }
+                    ) { "--size wants WxH" }
                     width = parts[0]!!
                     height = parts[1]!!
                 }
+
                 "--frames" -> frames = args.getOrNull(++i)?.toIntOrNull()?.takeIf { it in 1..100_000 }
                     ?: throw IllegalArgumentException("--frames wants a count from 1 to 100000")
+
                 else -> throw IllegalArgumentException(USAGE)
             }
             i++
@@ -41,7 +47,10 @@ fun main(args: Array<String>) {
         HeadlessRenderer(width, height, highPrecision = highp, checked = false).use { r ->
             if (!highp) println("# ${r.context.renderer}, ${r.context.version}, ${width}x$height, $frames frames")
             for (mode in Mode.entries) {
-                repeat(WARM_UP) { r.draw(mode, it / 60f); GLES30.glFinish() }
+                repeat(WARM_UP) {
+                    r.draw(mode, it / 60f)
+                    GLES30.glFinish()
+                }
                 val ms = DoubleArray(frames) { f ->
                     val start = System.nanoTime()
                     r.draw(mode, f / 60f)
@@ -50,9 +59,14 @@ fun main(args: Array<String>) {
                 }.sorted()
                 println(
                     "%-12s %-8s %9.2f %9.2f %9.2f %9.2f".format(
-                        Locale.ROOT, mode.shotName(), if (highp) "highp" else "shipped",
-                        ms.average(), ms[ms.size / 2], ms[(ms.size * 95 / 100).coerceAtMost(ms.size - 1)], ms.last(),
-                    ),
+                        Locale.ROOT,
+                        mode.shotName(),
+                        if (highp) "highp" else "shipped",
+                        ms.average(),
+                        ms[ms.size / 2],
+                        ms[(ms.size * 95 / 100).coerceAtMost(ms.size - 1)],
+                        ms.last()
+                    )
                 )
             }
         }

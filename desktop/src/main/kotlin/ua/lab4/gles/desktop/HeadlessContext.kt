@@ -14,6 +14,7 @@ import org.lwjgl.egl.EGL10.EGL_PBUFFER_BIT
 import org.lwjgl.egl.EGL10.EGL_RED_SIZE
 import org.lwjgl.egl.EGL10.EGL_SURFACE_TYPE
 import org.lwjgl.egl.EGL10.eglChooseConfig
+import org.lwjgl.egl.EGL10.eglCreateContext
 import org.lwjgl.egl.EGL10.eglDestroyContext
 import org.lwjgl.egl.EGL10.eglGetError
 import org.lwjgl.egl.EGL10.eglInitialize
@@ -24,7 +25,6 @@ import org.lwjgl.egl.EGL14.EGL_OPENGL_ES_API
 import org.lwjgl.egl.EGL15.EGL_CONTEXT_MAJOR_VERSION
 import org.lwjgl.egl.EGL15.EGL_CONTEXT_MINOR_VERSION
 import org.lwjgl.egl.EGL15.EGL_OPENGL_ES3_BIT
-import org.lwjgl.egl.EGL10.eglCreateContext
 import org.lwjgl.opengles.GLES
 import org.lwjgl.opengles.GLES20
 import org.lwjgl.system.JNI
@@ -43,10 +43,19 @@ class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
 
     init {
         val getPlatformDisplay = EGL.getFunctionProvider()?.getFunctionAddress("eglGetPlatformDisplayEXT") ?: 0L
-        if (getPlatformDisplay == 0L) fail("libEGL has no eglGetPlatformDisplayEXT (install libegl1 and libgl1-mesa-dri)")
+        if (getPlatformDisplay ==
+            0L
+        ) {
+            fail("libEGL has no eglGetPlatformDisplayEXT (install libegl1 and libgl1-mesa-dri)")
+        }
         display = MemoryStack.stackPush().use { stack ->
             val attribs = stack.ints(EGL_NONE)
-            JNI.callPPP(EGL_PLATFORM_SURFACELESS_MESA, 0L, org.lwjgl.system.MemoryUtil.memAddress(attribs), getPlatformDisplay)
+            JNI.callPPP(
+                EGL_PLATFORM_SURFACELESS_MESA,
+                0L,
+                org.lwjgl.system.MemoryUtil.memAddress(attribs),
+                getPlatformDisplay
+            )
         }
         if (display == EGL_NO_DISPLAY) fail("no surfaceless EGL display (Mesa's libgl1-mesa-dri missing?)")
         context = MemoryStack.stackPush().use { stack ->
@@ -56,7 +65,7 @@ class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
             EGL.createDisplayCapabilities(display, maj[0], min[0])
             val configAttribs = stack.ints(
                 EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_ES3_BIT,
-                EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE,
+                EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_NONE
             )
             val configs: PointerBuffer = stack.mallocPointer(1)
             val count = stack.mallocInt(1)
@@ -64,7 +73,11 @@ class HeadlessContext(major: Int = 3, minor: Int = 2) : AutoCloseable {
             if (!eglBindAPI(EGL_OPENGL_ES_API)) fail("eglBindAPI(EGL_OPENGL_ES_API) failed")
             val ctxAttribs = stack.ints(EGL_CONTEXT_MAJOR_VERSION, major, EGL_CONTEXT_MINOR_VERSION, minor, EGL_NONE)
             val ctx = eglCreateContext(display, configs[0], EGL_NO_CONTEXT, ctxAttribs)
-            if (ctx == EGL_NO_CONTEXT) fail("eglCreateContext(ES $major.$minor) failed: 0x${Integer.toHexString(eglGetError())}")
+            if (ctx ==
+                EGL_NO_CONTEXT
+            ) {
+                fail("eglCreateContext(ES $major.$minor) failed: 0x${Integer.toHexString(eglGetError())}")
+            }
             if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, ctx)) fail("eglMakeCurrent failed")
             ctx
         }

@@ -11,12 +11,8 @@ import ua.lab4.gles.engine.scene.Mode
  * the GL calls checked by [CheckedGl] unless [checked] is false (the benchmark). Used by `./lab4 shots`, the
  * rendering tests and the benchmark. One thread; [close] destroys the context.
  */
-class HeadlessRenderer(
-    val width: Int,
-    val height: Int,
-    highPrecision: Boolean = false,
-    checked: Boolean = true,
-) : AutoCloseable {
+class HeadlessRenderer(val width: Int, val height: Int, highPrecision: Boolean = false, checked: Boolean = true) :
+    AutoCloseable {
     val context = HeadlessContext()
     private val target = OffscreenTarget(width, height)
     private val gl: Gl = if (checked) CheckedGl(LwjglGl()) else LwjglGl()

@@ -1,8 +1,8 @@
 package ua.lab4.gles.desktop
 
+import java.nio.FloatBuffer
 import org.lwjgl.opengles.GLES30
 import ua.lab4.gles.engine.gl.Gl
-import java.nio.FloatBuffer
 
 /**
  * The engine's [Gl] on LWJGL's OpenGL ES bindings (Mesa's libGLESv2 here): one call per method.
@@ -47,7 +47,14 @@ class LwjglGl : Gl {
     override fun glBindBuffer(target: Int, buffer: Int) = GLES30.glBindBuffer(target, buffer)
     override fun glBufferData(target: Int, data: FloatBuffer, usage: Int) = GLES30.glBufferData(target, data, usage)
     override fun glDeleteBuffer(buffer: Int) = GLES30.glDeleteBuffers(buffer)
-    override fun glVertexAttribPointer(index: Int, size: Int, type: Int, normalized: Boolean, stride: Int, offset: Int) =
+    override fun glVertexAttribPointer(
+        index: Int,
+        size: Int,
+        type: Int,
+        normalized: Boolean,
+        stride: Int,
+        offset: Int
+    ) =
         GLES30.glVertexAttribPointer(index, size, type, normalized, stride, offset.toLong())
     override fun glEnableVertexAttribArray(index: Int) = GLES30.glEnableVertexAttribArray(index)
 

@@ -50,6 +50,7 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
             if (action != GLFW_PRESS) return@glfwSetKeyCallback
             when (key) {
                 GLFW_KEY_ESCAPE -> glfwSetWindowShouldClose(window, true)
+
                 in GLFW_KEY_1..GLFW_KEY_4 -> {
                     end()
                     lab.select(Mode.entries[key - GLFW_KEY_1])
@@ -60,10 +61,12 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
         glfwSetMouseButtonCallback(window) { _, button, action, mods ->
             val (x, y) = cursor()
             when {
-                action == GLFW_PRESS && fingers == 0 && (button == GLFW_MOUSE_BUTTON_LEFT || button == GLFW_MOUSE_BUTTON_RIGHT) -> {
+                action == GLFW_PRESS && fingers == 0 &&
+                    (button == GLFW_MOUSE_BUTTON_LEFT || button == GLFW_MOUSE_BUTTON_RIGHT) -> {
                     fingers = if (button == GLFW_MOUSE_BUTTON_RIGHT || mods and GLFW_MOD_SHIFT != 0) 2 else 1
                     lab.touch(x, y, fingers)
                 }
+
                 action == GLFW_RELEASE && fingers > 0 -> end()
             }
         }
@@ -115,7 +118,7 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
             Mode.DIFFUSE to "Diffuse lighting",
             Mode.SPECULAR to "Specular lighting",
             Mode.PYRAMID to "Pyramid",
-            Mode.NINE_CUBES to "Nine Cubes",
+            Mode.NINE_CUBES to "Nine Cubes"
         )
     }
 }

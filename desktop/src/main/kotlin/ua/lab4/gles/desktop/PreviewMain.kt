@@ -2,6 +2,7 @@
 
 package ua.lab4.gles.desktop
 
+import kotlin.system.exitProcess
 import org.lwjgl.glfw.GLFW.GLFW_CLIENT_API
 import org.lwjgl.glfw.GLFW.GLFW_CONTEXT_CREATION_API
 import org.lwjgl.glfw.GLFW.GLFW_CONTEXT_VERSION_MAJOR
@@ -31,7 +32,6 @@ import org.lwjgl.system.MemoryStack
 import ua.lab4.gles.engine.gl.CheckedGl
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
-import kotlin.system.exitProcess
 
 /**
  * `./lab4 preview`: the app's renderer in a desktop window (GLFW, OpenGL ES 3.2 through EGL). The mouse plays the

@@ -1,9 +1,9 @@
 package ua.lab4.gles.desktop
 
 import com.google.gson.GsonBuilder
+import java.io.File
 import org.joml.Vector3fc
 import ua.lab4.gles.engine.scene.LightingLab
-import java.io.File
 
 /**
  * The JSON written beside each screenshot: exactly what was rendered (matrices column-major, as uploaded).
@@ -34,7 +34,7 @@ object ShotReport {
             "ks" to l.ks,
             "shininess" to l.shininess,
             "attenuation" to if (l.variant.attenuated) "1 / (1 + ${l.attenuation} * D^2)" else "none",
-            "attenuationKq" to if (l.variant.attenuated) l.attenuation else 0f,
+            "attenuationKq" to if (l.variant.attenuated) l.attenuation else 0f
         )
         file.absoluteFile.parentFile?.mkdirs()
         file.writeText(gson.toJson(report) + "\n")

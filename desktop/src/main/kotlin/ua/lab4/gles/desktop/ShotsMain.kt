@@ -2,11 +2,11 @@
 
 package ua.lab4.gles.desktop
 
-import ua.lab4.gles.engine.scene.LitByDraggedLight
-import ua.lab4.gles.engine.scene.Mode
 import java.io.File
 import java.util.Locale
 import kotlin.system.exitProcess
+import ua.lab4.gles.engine.scene.LitByDraggedLight
+import ua.lab4.gles.engine.scene.Mode
 
 /** Times (seconds) of the extra Pyramid frames. */
 val PYRAMID_FRAME_TIMES = listOf(0f, 0.2f, 0.6f, 1f, 2f)
@@ -29,7 +29,7 @@ data class ShotsOptions(
     val width: Int = 1080,
     val height: Int = 2400,
     val light: List<Float>? = null,
-    val time: Float = 0.2f,
+    val time: Float = 0.2f
 ) {
     companion object {
         /** Parses [args]; throws IllegalArgumentException with a readable message. */
@@ -40,25 +40,38 @@ data class ShotsOptions(
             while (i < args.size) {
                 when (val a = args[i]) {
                     "--out" -> o = o.copy(out = File(value()))
+
                     "--size" -> {
                         val v = value()
                         val parts = v.lowercase().split("x").map { it.toIntOrNull() }
-                        require(parts.size == 2 && parts.all { it != null && it in 16..8192 }) { "--size wants WxH, got $v" }
+                        require(
+                            parts.size == 2 && parts.all {
+                                it != null && it in 16..8192
+                            }
+                        ) { "--size wants WxH, got $v" }
                         o = o.copy(width = parts[0]!!, height = parts[1]!!)
                     }
+
                     "--light" -> {
                         val v = value()
                         val parts = v.split(",").map { it.trim().toFloatOrNull() }
-                        require(parts.size == 3 && parts.all { it != null && it.isFinite() }) { "--light wants x,y,z, got $v" }
+                        require(
+                            parts.size == 3 && parts.all {
+                                it != null && it.isFinite()
+                            }
+                        ) { "--light wants x,y,z, got $v" }
                         o = o.copy(light = parts.map { it!! })
                     }
+
                     "--time" -> {
                         val v = value()
                         val t = v.toFloatOrNull()
                         require(t != null && t.isFinite() && t >= 0f) { "--time wants seconds >= 0, got $v" }
                         o = o.copy(time = t)
                     }
+
                     "-h", "--help" -> throw IllegalArgumentException(USAGE)
+
                     else -> throw IllegalArgumentException("unknown option $a\n$USAGE")
                 }
                 i++

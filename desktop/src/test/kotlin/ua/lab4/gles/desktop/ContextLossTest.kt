@@ -29,6 +29,12 @@ class ContextLossTest {
         val before = HeadlessContext().use { Mode.entries.map { m -> frame(renderer, m) } }
         val after = HeadlessContext().use { Mode.entries.map { m -> frame(renderer, m) } }
         assertNull(renderer.failure)
-        for (i in before.indices) assertArrayEquals(before[i], after[i], "${Mode.entries[i]} differs after the context loss")
+        for (i in before.indices) {
+            assertArrayEquals(
+                before[i],
+                after[i],
+                "${Mode.entries[i]} differs after the context loss"
+            )
+        }
     }
 }

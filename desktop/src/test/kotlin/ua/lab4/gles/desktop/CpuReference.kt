@@ -1,5 +1,7 @@
 package ua.lab4.gles.desktop
 
+import kotlin.math.abs
+import kotlin.math.roundToLong
 import org.joml.Matrix4d
 import org.joml.Matrix4fc
 import org.joml.Vector3d
@@ -8,8 +10,6 @@ import org.joml.Vector4d
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingModel
 import ua.lab4.gles.engine.render.LightingRenderer
-import kotlin.math.abs
-import kotlin.math.roundToLong
 
 /**
  * An independent CPU picture of a scene, without the GPU: for every pixel centre a ray is cast with the scene's
@@ -25,12 +25,19 @@ class CpuReference(
     projection: Matrix4fc,
     private val eye: Vector3fc,
     private val light: Vector3fc,
-    private val lighting: Lighting,
+    private val lighting: Lighting
 ) {
     /** One object: vertices in VertexLayout, object -> world, surface colour. */
     class Item(val vertices: FloatArray, val model: Matrix4fc, val color: Vector3fc)
 
-    private class Triangle(val a: Vector3d, val b: Vector3d, val c: Vector3d, val normal: Vector3d, val item: Int, val face: Int)
+    private class Triangle(
+        val a: Vector3d,
+        val b: Vector3d,
+        val c: Vector3d,
+        val normal: Vector3d,
+        val item: Int,
+        val face: Int
+    )
 
     private val inverseViewProjection = Matrix4d(projection).mul(Matrix4d(view)).invert()
 
@@ -73,8 +80,17 @@ class CpuReference(
                     pixels[i] = backgroundPixel
                 } else {
                     val point = Vector3d(direction).mul(best).add(origin)
-                    val c = LightingModel.shade(lighting, point, hit.normal, Vector3d(light), Vector3d(eye), items[hit.item].color)
-                    pixels[i] = (LightingModel.toByte(c.x) shl 16) or (LightingModel.toByte(c.y) shl 8) or LightingModel.toByte(c.z)
+                    val c = LightingModel.shade(
+                        lighting,
+                        point,
+                        hit.normal,
+                        Vector3d(light),
+                        Vector3d(eye),
+                        items[hit.item].color
+                    )
+                    pixels[i] =
+                        (LightingModel.toByte(c.x) shl 16) or (LightingModel.toByte(c.y) shl 8) or
+                        LightingModel.toByte(c.z)
                     faceIds[i] = hit.face
                     itemIds[i] = hit.item
                 }
@@ -105,22 +121,29 @@ class CpuReference(
                 }
                 val normal = Vector3d(p[2]).sub(p[0]).cross(Vector3d(p[1]).sub(p[0])).normalize() // the assignment's N
                 val plane = normal.dot(p[0])
-                val key = "$index:${(normal.x * 1e4).roundToLong()},${(normal.y * 1e4).roundToLong()},${(normal.z * 1e4).roundToLong()},${(plane * 1e4).roundToLong()}"
+                fun q(d: Double) = (d * 1e4).roundToLong()
+                val key = "$index:${q(normal.x)},${q(normal.y)},${q(normal.z)},${q(plane)}"
                 Triangle(p[0], p[1], p[2], normal, index, faces.getOrPut(key) { faces.size })
             }
         }
     }
 
     private fun intersect(origin: Vector3d, direction: Vector3d, t: Triangle): Double {
-        val e1x = t.b.x - t.a.x; val e1y = t.b.y - t.a.y; val e1z = t.b.z - t.a.z
-        val e2x = t.c.x - t.a.x; val e2y = t.c.y - t.a.y; val e2z = t.c.z - t.a.z
+        val e1x = t.b.x - t.a.x
+        val e1y = t.b.y - t.a.y
+        val e1z = t.b.z - t.a.z
+        val e2x = t.c.x - t.a.x
+        val e2y = t.c.y - t.a.y
+        val e2z = t.c.z - t.a.z
         val px = direction.y * e2z - direction.z * e2y
         val py = direction.z * e2x - direction.x * e2z
         val pz = direction.x * e2y - direction.y * e2x
         val det = e1x * px + e1y * py + e1z * pz
         if (abs(det) < 1e-12) return -1.0
         val inv = 1.0 / det
-        val sx = origin.x - t.a.x; val sy = origin.y - t.a.y; val sz = origin.z - t.a.z
+        val sx = origin.x - t.a.x
+        val sy = origin.y - t.a.y
+        val sz = origin.z - t.a.z
         val u = (sx * px + sy * py + sz * pz) * inv
         if (u < 0.0 || u > 1.0) return -1.0
         val qx = sy * e1z - sz * e1y
@@ -134,11 +157,13 @@ class CpuReference(
     /** True when pixel ([x], [y]) or a neighbour within 1 px shows another face (or the background). */
     fun nearSilhouette(x: Int, y: Int): Boolean {
         val id = faceIds[y * width + x]
-        for (dy in -1..1) for (dx in -1..1) {
-            val nx = x + dx
-            val ny = y + dy
-            if (nx !in 0 until width || ny !in 0 until height) continue
-            if (faceIds[ny * width + nx] != id) return true
+        for (dy in -1..1) {
+            for (dx in -1..1) {
+                val nx = x + dx
+                val ny = y + dy
+                if (nx !in 0 until width || ny !in 0 until height) continue
+                if (faceIds[ny * width + nx] != id) return true
+            }
         }
         return false
     }

@@ -1,12 +1,12 @@
 package ua.lab4.gles.desktop
 
+import java.io.File
 import org.junit.jupiter.api.AfterAll
 import org.junit.jupiter.api.TestInstance
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.Arguments
 import org.junit.jupiter.params.provider.MethodSource
 import ua.lab4.gles.engine.scene.Mode
-import java.io.File
 
 /**
  * Regression guard: small renders of each mode (shipped precision) against PNGs checked in under
@@ -35,7 +35,9 @@ class GoldenImageTest {
             println("updated $golden")
             return
         }
-        check(golden.isFile) { "no golden image $golden: run ./lab4 test -Dlab4.updateGoldens=true once and look at it" }
+        check(golden.isFile) {
+            "no golden image $golden: run ./lab4 test -Dlab4.updateGoldens=true once and look at it"
+        }
         val expected = RgbaImage.loadPng(golden)
         val result = ImageDiff.compare(actual, expected, TOLERANCE)
         println("golden $name: $result")

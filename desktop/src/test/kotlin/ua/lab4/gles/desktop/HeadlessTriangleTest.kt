@@ -35,12 +35,17 @@ class HeadlessTriangleTest {
                 target.bind()
                 gl.glViewport(0, 0, 64, 64)
                 val program = ShaderProgram(
-                    gl, ShaderSource.fromText("triangle.vert", vertexShader), ShaderSource.fromText("triangle.frag", fragmentShader),
-                    mapOf("vPosition" to VertexLayout.POSITION_LOCATION), listOf("vColor"),
+                    gl,
+                    ShaderSource.fromText("triangle.vert", vertexShader),
+                    ShaderSource.fromText("triangle.frag", fragmentShader),
+                    mapOf("vPosition" to VertexLayout.POSITION_LOCATION),
+                    listOf("vColor")
                 )
                 // Clockwise seen from +z (the viewer in clip space): left-bottom, top, right-bottom.
                 val vertices = MeshBuilder().triangle(
-                    org.joml.Vector3f(-0.8f, -0.8f, 0f), org.joml.Vector3f(0f, 0.8f, 0f), org.joml.Vector3f(0.8f, -0.8f, 0f),
+                    org.joml.Vector3f(-0.8f, -0.8f, 0f),
+                    org.joml.Vector3f(0f, 0.8f, 0f),
+                    org.joml.Vector3f(0.8f, -0.8f, 0f)
                 ).build()
                 val mesh = Mesh(gl, vertices)
                 gl.glClearColor(0f, 0f, 0f, 1f)

@@ -12,7 +12,9 @@ object ImageDiff {
     class Result(val compared: Int, val maxError: Int, val overTolerance: Int, val worst: Pair<Int, Int>?) {
         val overFraction: Double get() = if (compared == 0) 0.0 else overTolerance.toDouble() / compared
         override fun toString() =
-            "compared $compared px, max error $maxError/255 at $worst, $overTolerance px (${"%.4f".format(overFraction * 100)} %) over tolerance"
+            "compared $compared px, max error $maxError/255 at $worst, $overTolerance px (${"%.4f".format(
+                overFraction * 100
+            )} %) over tolerance"
     }
 
     /** Largest channel difference of two 0xRRGGBB pixels. */
@@ -23,21 +25,28 @@ object ImageDiff {
     }
 
     /** Compares [actual] with [expected] where [include] is true. */
-    fun compare(actual: RgbaImage, expected: RgbaImage, tolerance: Int, include: (Int, Int) -> Boolean = { _, _ -> true }): Result {
+    fun compare(
+        actual: RgbaImage,
+        expected: RgbaImage,
+        tolerance: Int,
+        include: (Int, Int) -> Boolean = { _, _ -> true }
+    ): Result {
         require(actual.width == expected.width && actual.height == expected.height) { "sizes differ" }
         var compared = 0
         var worst = 0
         var worstAt: Pair<Int, Int>? = null
         var over = 0
-        for (y in 0 until actual.height) for (x in 0 until actual.width) {
-            if (!include(x, y)) continue
-            compared++
-            val e = channelError(actual[x, y], expected[x, y])
-            if (e > worst) {
-                worst = e
-                worstAt = x to y
+        for (y in 0 until actual.height) {
+            for (x in 0 until actual.width) {
+                if (!include(x, y)) continue
+                compared++
+                val e = channelError(actual[x, y], expected[x, y])
+                if (e > worst) {
+                    worst = e
+                    worstAt = x to y
+                }
+                if (e > tolerance) over++
             }
-            if (e > tolerance) over++
         }
         return Result(compared, worst, over, worstAt)
     }
@@ -51,7 +60,7 @@ object ImageDiff {
         val files = listOf(
             File(outputDir, "$name-actual.png") to actual,
             File(outputDir, "$name-expected.png") to expected,
-            File(outputDir, "$name-diff.png") to RgbaImage(actual.width, actual.height, diff),
+            File(outputDir, "$name-diff.png") to RgbaImage(actual.width, actual.height, diff)
         )
         files.forEach { (f, img) -> img.savePng(f) }
         return files.joinToString(", ") { it.first.path }

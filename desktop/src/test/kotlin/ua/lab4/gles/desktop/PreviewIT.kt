@@ -1,11 +1,11 @@
 package ua.lab4.gles.desktop
 
-import org.junit.jupiter.api.Assertions.assertEquals
-import org.junit.jupiter.api.Assertions.assertTrue
-import org.junit.jupiter.api.Test
 import java.io.File
 import java.util.concurrent.TimeUnit
 import kotlin.math.abs
+import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertTrue
+import org.junit.jupiter.api.Test
 
 /**
  * `./lab4 preview` end to end, as a user would drive it: a virtual X display (Xvfb), the preview window, keys and a
@@ -45,7 +45,9 @@ class PreviewIT {
 
     /** Centre of the light point (the light colour, 15 px square) in a screenshot, or null. */
     private fun lightPoint(image: RgbaImage): Pair<Float, Float>? {
-        val hits = (0 until image.width * image.height).filter { ImageDiff.channelError(image.pixels[it], 0xFFFF8C) <= 2 }
+        val hits = (0 until image.width * image.height).filter {
+            ImageDiff.channelError(image.pixels[it], 0xFFFF8C) <= 2
+        }
         if (hits.size < 100) return null
         val xs = hits.map { it % image.width }
         val ys = hits.map { it / image.width }
@@ -60,19 +62,39 @@ class PreviewIT {
         display = ":$number"
         try {
             processes += ProcessBuilder(xvfb, display, "-screen", "0", "800x1100x24", "-nolisten", "tcp")
-                .redirectErrorStream(true).redirectOutput(File(ImageDiff.outputDir.apply { mkdirs() }, "xvfb.log")).start()
+                .redirectErrorStream(true).redirectOutput(
+                    File(
+                        ImageDiff.outputDir.apply {
+                            mkdirs()
+                        },
+                        "xvfb.log"
+                    )
+                ).start()
             poll("the X display") { if (File("/tmp/.X11-unix/X$number").exists()) true else null }
             val java = File(System.getProperty("java.home"), "bin/java").path
-            val preview = ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), "ua.lab4.gles.desktop.PreviewMain")
+            val preview = ProcessBuilder(
+                java,
+                "-cp",
+                System.getProperty("java.class.path"),
+                "ua.lab4.gles.desktop.PreviewMain"
+            )
                 .redirectErrorStream(true).redirectOutput(File(ImageDiff.outputDir, "preview.log"))
                 .apply { environment()["DISPLAY"] = display }.start()
             processes += preview
-            val window = poll("the preview window") { run(xdotool, "search", "--name", "Lab4_GLES").lines().firstOrNull { it.isNotBlank() } }
+            val window =
+                poll("the preview window") {
+                    run(xdotool, "search", "--name", "Lab4_GLES").lines().firstOrNull { it.isNotBlank() }
+                }
             fun title() = run(xdotool, "getwindowname", window)
             poll("the Diffuse title") { title().takeIf { it.contains("Diffuse lighting") } }
 
             run(xdotool, "mousemove", "270", "480")
-            for ((key, name) in listOf("2" to "Specular lighting", "3" to "Pyramid", "4" to "Nine Cubes", "1" to "Diffuse lighting")) {
+            for ((key, name) in listOf(
+                "2" to "Specular lighting",
+                "3" to "Pyramid",
+                "4" to "Nine Cubes",
+                "1" to "Diffuse lighting"
+            )) {
                 run(xdotool, "key", key)
                 poll("key $key -> $name") { title().takeIf { it.contains(name) } }
             }
@@ -92,7 +114,10 @@ class PreviewIT {
             assertTrue(preview.waitFor(10, TimeUnit.SECONDS), "Esc closes the preview")
             assertEquals(0, preview.exitValue())
         } finally {
-            processes.asReversed().forEach { it.destroy(); it.waitFor(5, TimeUnit.SECONDS) }
+            processes.asReversed().forEach {
+                it.destroy()
+                it.waitFor(5, TimeUnit.SECONDS)
+            }
         }
     }
 }

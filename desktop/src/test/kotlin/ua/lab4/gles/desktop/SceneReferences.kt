@@ -29,7 +29,18 @@ fun lightOnScreen(lab: LightingLab): FloatArray? {
     if (!lab.scene.drawsLight) return null
     val out = FloatArray(2)
     val light = org.joml.Vector3f(lab.scene.light)
-    return if (ua.lab4.gles.engine.input.ScreenRay().project(lab.viewProjection, light, lab.width, lab.height, out)) out else null
+    return if (ua.lab4.gles.engine.input.ScreenRay().project(
+            lab.viewProjection,
+            light,
+            lab.width,
+            lab.height,
+            out
+        )
+    ) {
+        out
+    } else {
+        null
+    }
 }
 
 /** True when ([x], [y]) is within 1 px of the 15-px light point (half size 7.5). */
@@ -39,4 +50,10 @@ fun nearLightPoint(lab: LightingLab, x: Int, y: Int): Boolean {
 }
 
 /** Modes and times the reference tests render. */
-val REFERENCE_FRAMES = listOf(Mode.DIFFUSE to 0f, Mode.SPECULAR to 0f, Mode.PYRAMID to 0f, Mode.PYRAMID to 1.3f, Mode.NINE_CUBES to 0f)
+val REFERENCE_FRAMES = listOf(
+    Mode.DIFFUSE to 0f,
+    Mode.SPECULAR to 0f,
+    Mode.PYRAMID to 0f,
+    Mode.PYRAMID to 1.3f,
+    Mode.NINE_CUBES to 0f
+)

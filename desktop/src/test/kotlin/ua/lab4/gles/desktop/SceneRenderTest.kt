@@ -1,5 +1,6 @@
 package ua.lab4.gles.desktop
 
+import kotlin.math.hypot
 import org.joml.Vector3f
 import org.junit.jupiter.api.AfterAll
 import org.junit.jupiter.api.Assertions.assertEquals
@@ -12,7 +13,6 @@ import ua.lab4.gles.engine.scene.LitByDraggedLight
 import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.scene.NineCubesScene
 import ua.lab4.gles.engine.scene.Scene
-import kotlin.math.hypot
 
 /** What each mode's picture must show, rendered headless on Mesa with the shipped shaders and CheckedGl. */
 @TestInstance(TestInstance.Lifecycle.PER_CLASS)
@@ -29,10 +29,12 @@ class SceneRenderTest {
     /** The brightest pixel outside the light point, as (x, y, luminance). */
     private fun brightest(image: RgbaImage): Triple<Int, Int, Double> {
         var best = Triple(0, 0, -1.0)
-        for (y in 0 until image.height) for (x in 0 until image.width) {
-            if (nearLightPoint(r.lab, x, y)) continue
-            val l = image.luminance(x, y)
-            if (l > best.third) best = Triple(x, y, l)
+        for (y in 0 until image.height) {
+            for (x in 0 until image.width) {
+                if (nearLightPoint(r.lab, x, y)) continue
+                val l = image.luminance(x, y)
+                if (l > best.third) best = Triple(x, y, l)
+            }
         }
         return best
     }
@@ -43,7 +45,10 @@ class SceneRenderTest {
         val light = Vector3f(r.lab.scene.light)
         val foot = project(Vector3f(light.x, 0f, light.z))
         val (bx, by, peak) = brightest(image)
-        assertTrue(hypot(bx - foot[0], by - foot[1]) < 6f, "brightest at ($bx, $by), light's foot at (${foot[0]}, ${foot[1]})")
+        assertTrue(
+            hypot(bx - foot[0], by - foot[1]) < 6f,
+            "brightest at ($bx, $by), light's foot at (${foot[0]}, ${foot[1]})"
+        )
         val corner = project(Vector3f(1.4f, 0f, 1.4f))
         val cornerLuminance = image.luminance(corner[0].toInt(), corner[1].toInt())
         assertTrue(peak > 2.5 * cornerLuminance, "peak $peak vs corner $cornerLuminance")
@@ -58,9 +63,15 @@ class SceneRenderTest {
         val mirror = Vector3f(e).lerp(mirrored, e.y / (e.y + l.y)) // where eye -> mirrored light crosses y = 0
         val expected = project(mirror)
         val (bx, by, _) = brightest(image)
-        assertTrue(hypot(bx - expected[0], by - expected[1]) < 3f, "highlight at ($bx, $by), mirror point at ${expected.toList()}")
+        assertTrue(
+            hypot(bx - expected[0], by - expected[1]) < 3f,
+            "highlight at ($bx, $by), mirror point at ${expected.toList()}"
+        )
         // Ka·Cp + Ks·C = 0.3·0.25 + 0.7 = 0.775 of white at the peak: 197/255 in red, which the blue quad lacks.
-        assertTrue(image.channel(bx, by, 0) > 180, "the highlight is the light's colour (white), red = ${image.channel(bx, by, 0)}")
+        assertTrue(
+            image.channel(bx, by, 0) > 180,
+            "the highlight is the light's colour (white), red = ${image.channel(bx, by, 0)}"
+        )
         val side = project(Vector3f(-1.3f, 0f, 0f))
         assertTrue(image.channel(side[0].toInt(), side[1].toInt(), 0) < 100, "away from it the quad is blue")
     }
@@ -71,10 +82,12 @@ class SceneRenderTest {
             val image = r.render(Mode.PYRAMID, t)
             val ids = cpuReference(r.lab, t).itemIds
             var best = Triple(0, 0, -1)
-            for (y in 0 until image.height) for (x in 0 until image.width) {
-                if (ids[y * image.width + x] != 2 || nearLightPoint(r.lab, x, y)) continue // 2: the pyramid
-                val green = image.channel(x, y, 1) // the pyramid is red: green comes from the white highlight
-                if (green > best.third) best = Triple(x, y, green)
+            for (y in 0 until image.height) {
+                for (x in 0 until image.width) {
+                    if (ids[y * image.width + x] != 2 || nearLightPoint(r.lab, x, y)) continue // 2: the pyramid
+                    val green = image.channel(x, y, 1) // the pyramid is red: green comes from the white highlight
+                    if (green > best.third) best = Triple(x, y, green)
+                }
             }
             best
         }
@@ -96,6 +109,7 @@ class SceneRenderTest {
         val distances = NineCubesScene.CENTERS.map { it.distance(eye) }
         val nearest = distances.indices.minBy { distances[it] }
         val farthest = distances.indices.maxBy { distances[it] }
+
         // The brightest pixels of a cube are its lit face; compare the top 10 % of each.
         fun litFace(lum: List<Double>) = lum.sortedDescending().take(maxOf(1, lum.size / 10)).average()
         val ratio = litFace(perCube[nearest].second) / litFace(perCube[farthest].second)
@@ -107,12 +121,16 @@ class SceneRenderTest {
     @Test
     fun `the light point is drawn where the light projects, 15 px wide, in the light colour`() {
         val c = Scene.LIGHT_POINT_COLOR
-        val colour = (LightingModel.toByte(c.x().toDouble()) shl 16) or (LightingModel.toByte(c.y().toDouble()) shl 8) or
-            LightingModel.toByte(c.z().toDouble())
+        val colour =
+            (LightingModel.toByte(c.x().toDouble()) shl 16) or (LightingModel.toByte(c.y().toDouble()) shl 8) or
+                LightingModel.toByte(c.z().toDouble())
         for (mode in listOf(Mode.DIFFUSE, Mode.SPECULAR, Mode.PYRAMID)) {
             (r.lab.scenes.getValue(mode) as LitByDraggedLight).lightDrag.set(0.4f, 1.1f, -0.3f)
             val image = r.render(mode, 0.7f)
-            val hits = (0 until image.width * image.height).filter { ImageDiff.channelError(image.pixels[it], colour) <= 1 }
+            val hits = (0 until image.width * image.height).filter {
+                ImageDiff.channelError(image.pixels[it], colour) <=
+                    1
+            }
             assertTrue(hits.isNotEmpty(), "$mode: no light point")
             val xs = hits.map { it % image.width }
             val ys = hits.map { it / image.width }

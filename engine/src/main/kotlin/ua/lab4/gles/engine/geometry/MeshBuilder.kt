@@ -1,8 +1,8 @@
 package ua.lab4.gles.engine.geometry
 
+import kotlin.math.sqrt
 import org.joml.Vector3f
 import org.joml.Vector3fc
-import kotlin.math.sqrt
 
 /**
  * Builds vertex arrays in [VertexLayout] (the assignment's myGraphicPrimitives).
@@ -112,7 +112,8 @@ class MeshBuilder {
         private const val INITIAL_CAPACITY = 36 * VertexLayout.FLOATS_PER_VERTEX
         private const val DEGENERATE_EPSILON = 1e-6f
 
-        private val SIDES = listOf(Vector3f(0f, 0f, 1f), Vector3f(1f, 0f, 0f), Vector3f(0f, 0f, -1f), Vector3f(-1f, 0f, 0f))
+        private val SIDES =
+            listOf(Vector3f(0f, 0f, 1f), Vector3f(1f, 0f, 0f), Vector3f(0f, 0f, -1f), Vector3f(-1f, 0f, 0f))
         private val AXES = SIDES + listOf(Vector3f(0f, 1f, 0f), Vector3f(0f, -1f, 0f))
 
         /**
@@ -127,7 +128,7 @@ class MeshBuilder {
             val n = Vector3f(
                 (z2 - z1) * (y3 - y1) - (y2 - y1) * (z3 - z1),
                 (x2 - x1) * (z3 - z1) - (z2 - z1) * (x3 - x1),
-                (y2 - y1) * (x3 - x1) - (x2 - x1) * (y3 - y1),
+                (y2 - y1) * (x3 - x1) - (x2 - x1) * (y3 - y1)
             )
             val edges = p2.distance(p1) * p3.distance(p1)
             require(n.isFinite && edges.isFinite() && n.length() > DEGENERATE_EPSILON * edges && edges > 0f) {

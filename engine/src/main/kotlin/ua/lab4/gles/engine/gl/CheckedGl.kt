@@ -19,16 +19,25 @@ class CheckedGl(private val gl: Gl) : Gl {
     override fun glGetError(): Int = gl.glGetError()
 
     override fun glCreateShader(type: Int) = checked("glCreateShader") { gl.glCreateShader(type) }
-    override fun glShaderSource(shader: Int, source: String) = checked("glShaderSource") { gl.glShaderSource(shader, source) }
+    override fun glShaderSource(
+        shader: Int,
+        source: String
+    ) = checked("glShaderSource") { gl.glShaderSource(shader, source) }
     override fun glCompileShader(shader: Int) = checked("glCompileShader") { gl.glCompileShader(shader) }
     override fun glGetShaderi(shader: Int, pname: Int) = checked("glGetShaderiv") { gl.glGetShaderi(shader, pname) }
     override fun glGetShaderInfoLog(shader: Int) = checked("glGetShaderInfoLog") { gl.glGetShaderInfoLog(shader) }
     override fun glDeleteShader(shader: Int) = checked("glDeleteShader") { gl.glDeleteShader(shader) }
 
     override fun glCreateProgram() = checked("glCreateProgram") { gl.glCreateProgram() }
-    override fun glAttachShader(program: Int, shader: Int) = checked("glAttachShader") { gl.glAttachShader(program, shader) }
+    override fun glAttachShader(
+        program: Int,
+        shader: Int
+    ) = checked("glAttachShader") { gl.glAttachShader(program, shader) }
     override fun glLinkProgram(program: Int) = checked("glLinkProgram") { gl.glLinkProgram(program) }
-    override fun glGetProgrami(program: Int, pname: Int) = checked("glGetProgramiv") { gl.glGetProgrami(program, pname) }
+    override fun glGetProgrami(
+        program: Int,
+        pname: Int
+    ) = checked("glGetProgramiv") { gl.glGetProgrami(program, pname) }
     override fun glGetProgramInfoLog(program: Int) = checked("glGetProgramInfoLog") { gl.glGetProgramInfoLog(program) }
     override fun glUseProgram(program: Int) = checked("glUseProgram") { gl.glUseProgram(program) }
     override fun glDeleteProgram(program: Int) = checked("glDeleteProgram") { gl.glDeleteProgram(program) }
@@ -53,7 +62,14 @@ class CheckedGl(private val gl: Gl) : Gl {
     override fun glBufferData(target: Int, data: FloatBuffer, usage: Int) =
         checked("glBufferData") { gl.glBufferData(target, data, usage) }
     override fun glDeleteBuffer(buffer: Int) = checked("glDeleteBuffers") { gl.glDeleteBuffer(buffer) }
-    override fun glVertexAttribPointer(index: Int, size: Int, type: Int, normalized: Boolean, stride: Int, offset: Int) =
+    override fun glVertexAttribPointer(
+        index: Int,
+        size: Int,
+        type: Int,
+        normalized: Boolean,
+        stride: Int,
+        offset: Int
+    ) =
         checked("glVertexAttribPointer") { gl.glVertexAttribPointer(index, size, type, normalized, stride, offset) }
     override fun glEnableVertexAttribArray(index: Int) =
         checked("glEnableVertexAttribArray") { gl.glEnableVertexAttribArray(index) }

@@ -34,8 +34,10 @@ interface Gl {
 
     fun glUniform1f(location: Int, x: Float)
     fun glUniform3f(location: Int, x: Float, y: Float, z: Float)
+
     /** Uploads one column-major 3×3 matrix from [value] at [offset]. */
     fun glUniformMatrix3fv(location: Int, value: FloatArray, offset: Int)
+
     /** Uploads one column-major 4×4 matrix from [value] at [offset]. */
     fun glUniformMatrix4fv(location: Int, value: FloatArray, offset: Int)
 
@@ -44,6 +46,7 @@ interface Gl {
     fun glDeleteVertexArray(array: Int)
     fun glGenBuffer(): Int
     fun glBindBuffer(target: Int, buffer: Int)
+
     /** Uploads `data.remaining()` floats from [data]'s position. */
     fun glBufferData(target: Int, data: FloatBuffer, usage: Int)
     fun glDeleteBuffer(buffer: Int)

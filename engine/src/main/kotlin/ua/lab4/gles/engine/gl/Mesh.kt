@@ -1,11 +1,11 @@
 package ua.lab4.gles.engine.gl
 
+import java.nio.ByteBuffer
+import java.nio.ByteOrder
 import ua.lab4.gles.engine.geometry.VertexLayout
 import ua.lab4.gles.engine.gl.GlConstants.GL_ARRAY_BUFFER
 import ua.lab4.gles.engine.gl.GlConstants.GL_FLOAT
 import ua.lab4.gles.engine.gl.GlConstants.GL_STATIC_DRAW
-import java.nio.ByteBuffer
-import java.nio.ByteOrder
 
 /**
  * A VAO + VBO of interleaved position + normal ([VertexLayout]: 6 floats, stride 24 bytes, `vPosition` at
@@ -27,7 +27,12 @@ class Mesh(private val gl: Gl, vertices: FloatArray, private val mode: Int = GlC
         gl.glVertexAttribPointer(VertexLayout.POSITION_LOCATION, 3, GL_FLOAT, false, VertexLayout.STRIDE_BYTES, 0)
         gl.glEnableVertexAttribArray(VertexLayout.POSITION_LOCATION)
         gl.glVertexAttribPointer(
-            VertexLayout.NORMAL_LOCATION, 3, GL_FLOAT, false, VertexLayout.STRIDE_BYTES, VertexLayout.NORMAL_OFFSET_BYTES,
+            VertexLayout.NORMAL_LOCATION,
+            3,
+            GL_FLOAT,
+            false,
+            VertexLayout.STRIDE_BYTES,
+            VertexLayout.NORMAL_OFFSET_BYTES
         )
         gl.glEnableVertexAttribArray(VertexLayout.NORMAL_LOCATION)
         gl.glBindVertexArray(0)

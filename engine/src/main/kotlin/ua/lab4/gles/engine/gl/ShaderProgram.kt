@@ -18,7 +18,7 @@ class ShaderProgram(
     /** Attribute name -> the location the shader declares with `layout(location = N)`. */
     attributes: Map<String, Int>,
     /** Every uniform the code sets on this program. */
-    uniforms: Collection<String>,
+    uniforms: Collection<String>
 ) : AutoCloseable {
     /** The GL program id. */
     val id: Int

@@ -8,7 +8,7 @@ class ShaderSource private constructor(
     /** The file name, used in error messages, e.g. "phong.frag [DIFFUSE ATTENUATE_ALL]". */
     val name: String,
     /** The GLSL text as given to glShaderSource. */
-    val text: String,
+    val text: String
 ) {
     override fun toString() = name
 

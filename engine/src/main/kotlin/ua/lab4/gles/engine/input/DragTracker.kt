@@ -19,7 +19,7 @@ class DragTracker {
         MOVED,
 
         /** No finger is down any more. */
-        ENDED,
+        ENDED
     }
 
     /** Fingers down after the last accepted sample (0 = none). */

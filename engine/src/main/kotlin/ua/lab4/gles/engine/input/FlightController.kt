@@ -16,7 +16,7 @@ class FlightController(
     val camera: FlightCamera,
     private val yawPerScreenWidth: Float = 120f,
     private val distancePerScreenHeight: Float = 10f,
-    private val pitchPerScreenHeight: Float = 90f,
+    private val pitchPerScreenHeight: Float = 90f
 ) {
     private val tracker = DragTracker()
 

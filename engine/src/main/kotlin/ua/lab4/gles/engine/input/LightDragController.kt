@@ -18,7 +18,7 @@ class LightDragController(
     /** The light position, changed in place. */
     val light: Vector3f,
     private val box: LightBox,
-    private val heightPerScreen: Float = DEFAULT_HEIGHT_PER_SCREEN,
+    private val heightPerScreen: Float = DEFAULT_HEIGHT_PER_SCREEN
 ) {
     private val tracker = DragTracker()
     private val ray = ScreenRay()

@@ -23,7 +23,13 @@ class ScreenRay {
      */
     @Suppress("LongParameterList", "ReturnCount")
     fun hitHorizontalPlane(
-        viewProjection: Matrix4fc, x: Float, y: Float, width: Int, height: Int, planeY: Float, dest: Vector3f,
+        viewProjection: Matrix4fc,
+        x: Float,
+        y: Float,
+        width: Int,
+        height: Int,
+        planeY: Float,
+        dest: Vector3f
     ): Boolean {
         if (width <= 0 || height <= 0 || !x.isFinite() || !y.isFinite() || !planeY.isFinite()) return false
         val ndcX = 2f * x / width - 1f

@@ -18,7 +18,7 @@ data class Lighting(
     /** The quadratic coefficient kq of F(D); 1 gives the assignment's 1/(1 + D²). */
     val attenuation: Float = 1f,
     val lightColor: Vector3fc = Vector3f(1f),
-    val ambientColor: Vector3fc = Vector3f(1f),
+    val ambientColor: Vector3fc = Vector3f(1f)
 ) {
     init {
         require(ka >= 0f && kd >= 0f && ks >= 0f && shininess >= 1f && attenuation >= 0f) { "bad coefficients: $this" }
@@ -36,8 +36,13 @@ data class Lighting(
          * 5 so that the attenuated scene, about 1.5 units from the light, is not dim and the highlights stand out.
          */
         val PYRAMID = Lighting(
-            LightingVariant.FULL_PHONG_ATTENUATED, ka = 0.3f, kd = 0.4f, ks = 0.3f, shininess = 200f,
-            attenuation = 1f, lightColor = Vector3f(5f),
+            LightingVariant.FULL_PHONG_ATTENUATED,
+            ka = 0.3f,
+            kd = 0.4f,
+            ks = 0.3f,
+            shininess = 200f,
+            attenuation = 1f,
+            lightColor = Vector3f(5f)
         )
 
         /**
@@ -47,8 +52,12 @@ data class Lighting(
          * (F alone 4 times less; the rendered lit faces differ about 6 times, SceneRenderTest).
          */
         val NINE_CUBES = Lighting(
-            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 0.1f,
-            lightColor = Vector3f(3.6f), ambientColor = Vector3f(3.6f),
+            LightingVariant.AMBIENT_DIFFUSE_ATTENUATED,
+            ka = 0.3f,
+            kd = 0.7f,
+            attenuation = 0.1f,
+            lightColor = Vector3f(3.6f),
+            ambientColor = Vector3f(3.6f)
         )
     }
 }

@@ -1,10 +1,10 @@
 package ua.lab4.gles.engine.lighting
 
+import kotlin.math.max
+import kotlin.math.pow
 import org.joml.Vector3d
 import org.joml.Vector3dc
 import org.joml.Vector3fc
-import kotlin.math.max
-import kotlin.math.pow
 
 /**
  * The assignment's formulas on the CPU, in double precision: the reference the rendering tests compare
@@ -37,7 +37,7 @@ object LightingModel {
         normal: Vector3dc,
         light: Vector3dc,
         eye: Vector3dc,
-        surface: Vector3fc,
+        surface: Vector3fc
     ): Vector3d {
         val v = lighting.variant
         val cosT = cosTheta(point, normal, light)
@@ -54,7 +54,7 @@ object LightingModel {
         return Vector3d(
             channel(surface.x(), c.x(), a.x()),
             channel(surface.y(), c.y(), a.y()),
-            channel(surface.z(), c.z(), a.z()),
+            channel(surface.z(), c.z(), a.z())
         )
     }
 

@@ -12,7 +12,7 @@ enum class LightingVariant(val diffuse: Boolean, val specular: Boolean, val atte
     AMBIENT_SPECULAR(diffuse = false, specular = true, attenuated = false),
 
     /** Ambient + diffuse + specular, times F(D) (Pyramid). */
-    FULL_PHONG_ATTENUATED(diffuse = true, specular = true, attenuated = true),
+    FULL_PHONG_ATTENUATED(diffuse = true, specular = true, attenuated = true)
     ;
 
     /** The `#define` names for phong.frag. */

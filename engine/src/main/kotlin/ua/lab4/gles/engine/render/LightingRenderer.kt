@@ -20,7 +20,7 @@ class LightingRenderer(
     /** The state drawn; touch and mode changes go to it on the GL thread. */
     val lab: LightingLab = LightingLab(),
     /** highp in phong.frag (the tests use it); mediump otherwise, as shipped. */
-    private val highPrecision: Boolean = false,
+    private val highPrecision: Boolean = false
 ) {
     private var gpu: GpuResources? = null
 

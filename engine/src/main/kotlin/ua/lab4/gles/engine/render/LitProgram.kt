@@ -20,7 +20,7 @@ class LitProgram(private val gl: Gl, val variant: LightingVariant, highPrecision
         ShaderSource.load("lit.vert"),
         ShaderSource.load("phong.frag", variant.defines(highPrecision)),
         VertexLayout.ATTRIBUTES,
-        uniformNames(variant),
+        uniformNames(variant)
     )
     private val model = program.uniform("uModelMatrix")
     private val view = program.uniform("uViewMatrix")
@@ -42,7 +42,13 @@ class LitProgram(private val gl: Gl, val variant: LightingVariant, highPrecision
     private val normal3 = Matrix3f()
 
     /** Makes the program current and sets what is the same for every object of a frame. */
-    fun beginFrame(viewMatrix: Matrix4fc, projectionMatrix: Matrix4fc, lighting: Lighting, light: Vector3fc, eye: Vector3fc) {
+    fun beginFrame(
+        viewMatrix: Matrix4fc,
+        projectionMatrix: Matrix4fc,
+        lighting: Lighting,
+        light: Vector3fc,
+        eye: Vector3fc
+    ) {
         program.use()
         gl.glUniformMatrix4fv(view, viewMatrix.get(mat4), 0)
         gl.glUniformMatrix4fv(projection, projectionMatrix.get(mat4), 0)

@@ -20,7 +20,7 @@ class PointProgram(private val gl: Gl) : AutoCloseable {
         ShaderSource.load("point.vert"),
         ShaderSource.load("point.frag"),
         mapOf("vPosition" to VertexLayout.POSITION_LOCATION),
-        listOf("uModelMatrix", "uViewMatrix", "uProjMatrix", "vColor"),
+        listOf("uModelMatrix", "uViewMatrix", "uProjMatrix", "vColor")
     )
     private val model = program.uniform("uModelMatrix")
     private val view = program.uniform("uViewMatrix")

@@ -1,12 +1,12 @@
 package ua.lab4.gles.engine.scene
 
-import org.joml.Matrix4f
-import org.joml.Vector3f
-import org.joml.Vector3fc
 import kotlin.math.asin
 import kotlin.math.atan2
 import kotlin.math.cos
 import kotlin.math.sin
+import org.joml.Matrix4f
+import org.joml.Vector3f
+import org.joml.Vector3fc
 
 /**
  * A camera that flies: [yaw] turns about the world's vertical axis (positive = to the right, 0 = looking along -z),
@@ -85,7 +85,7 @@ class FlightCamera(position: Vector3fc, yawDegrees: Float = 0f, pitchDegrees: Fl
         return dest.setLookAt(
             position.x, position.y, position.z,
             position.x + f.x, position.y + f.y, position.z + f.z,
-            0f, 1f, 0f,
+            0f, 1f, 0f
         )
     }
 

@@ -8,12 +8,8 @@ import ua.lab4.gles.engine.input.LightDragController
 import ua.lab4.gles.engine.lighting.Lighting
 
 /** The modes where touch moves a visible point light (Diffuse, Specular, Pyramid). */
-sealed class LitByDraggedLight(
-    mode: Mode,
-    lighting: Lighting,
-    initialLight: Vector3fc,
-    box: LightBox,
-) : Scene(mode, lighting) {
+sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLight: Vector3fc, box: LightBox) :
+    Scene(mode, lighting) {
     /** Moves [light] with touch. */
     val lightDrag = LightDragController(Vector3f(initialLight), box)
 

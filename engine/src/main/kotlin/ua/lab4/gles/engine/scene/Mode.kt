@@ -5,5 +5,5 @@ enum class Mode {
     DIFFUSE,
     SPECULAR,
     PYRAMID,
-    NINE_CUBES,
+    NINE_CUBES
 }

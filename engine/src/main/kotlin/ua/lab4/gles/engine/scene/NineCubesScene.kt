@@ -50,7 +50,7 @@ class NineCubesScene : Scene(Mode.NINE_CUBES, Lighting.NINE_CUBES) {
 
         /** A soft colour per cube, so the grid reads as 27 separate objects. */
         private val CUBE_COLORS: List<Vector3fc> = CENTERS.indices.map { i ->
-            Vector3f(0.55f + 0.2f * (i % 3) , 0.55f + 0.2f * (i / 3 % 3), 0.95f - 0.2f * (i / 9))
+            Vector3f(0.55f + 0.2f * (i % 3), 0.55f + 0.2f * (i / 3 % 3), 0.95f - 0.2f * (i / 9))
         }
     }
 }

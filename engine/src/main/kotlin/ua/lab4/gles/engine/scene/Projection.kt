@@ -1,8 +1,8 @@
 package ua.lab4.gles.engine.scene
 
-import org.joml.Matrix4f
 import kotlin.math.atan
 import kotlin.math.tan
+import org.joml.Matrix4f
 
 /**
  * Perspective projection (GL clip space, column-major) that keeps at least [MIN_FOV_DEGREES] of view across the

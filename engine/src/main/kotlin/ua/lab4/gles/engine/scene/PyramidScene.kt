@@ -18,7 +18,7 @@ class PyramidScene : LitByDraggedLight(Mode.PYRAMID, Lighting.PYRAMID, Vector3f(
     override val objects = listOf(
         SceneObject(BOARD_LIGHT, Vector3f(0.85f, 0.85f, 0.8f)),
         SceneObject(BOARD_DARK, Vector3f(0.2f, 0.22f, 0.25f)),
-        pyramid,
+        pyramid
     )
     override val camera: Camera = FixedCamera(Vector3f(0f, 3.3f, 4.4f), Vector3f(0f, 0.5f, 0f))
     override val animates: Boolean get() = true

@@ -33,7 +33,14 @@ sealed class Scene(val mode: Mode, val lighting: Lighting) {
      * Returns true when something visible changed.
      */
     @Suppress("LongParameterList")
-    abstract fun touch(x: Float, y: Float, pointerCount: Int, width: Int, height: Int, viewProjection: Matrix4fc): Boolean
+    abstract fun touch(
+        x: Float,
+        y: Float,
+        pointerCount: Int,
+        width: Int,
+        height: Int,
+        viewProjection: Matrix4fc
+    ): Boolean
 
     /** The state that touch changes, as floats (saved across rotation and process death). */
     abstract fun saveState(): FloatArray

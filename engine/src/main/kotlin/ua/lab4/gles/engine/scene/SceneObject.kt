@@ -10,5 +10,5 @@ class SceneObject(
     /** Surface colour, linear RGB in [0, 1]. */
     val color: Vector3fc,
     /** Object -> world, column-major; the pyramid's changes every frame. */
-    val model: Matrix4f = Matrix4f(),
+    val model: Matrix4f = Matrix4f()
 )

@@ -1,5 +1,6 @@
 package ua.lab4.gles.engine.geometry
 
+import kotlin.math.abs
 import net.jqwik.api.ForAll
 import net.jqwik.api.Property
 import net.jqwik.api.constraints.FloatRange
@@ -8,7 +9,6 @@ import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.assertThrows
-import kotlin.math.abs
 
 class MeshBuilderTest {
     private fun normals(vertices: FloatArray) = (0 until vertices.size / 6).map { i ->
@@ -79,7 +79,9 @@ class MeshBuilderTest {
     fun `chessboard faces up and alternates colours`() {
         fun squareCenters(parity: Int): Set<Pair<Float, Float>> {
             val p = positions(MeshBuilder().chessboard(2, 2f, 0.5f, parity).build())
-            return p.chunked(6).map { sq -> sq.map { it.x }.average().toFloat() to sq.map { it.z }.average().toFloat() }.toSet()
+            return p.chunked(6).map { sq ->
+                sq.map { it.x }.average().toFloat() to sq.map { it.z }.average().toFloat()
+            }.toSet()
         }
         assertEquals(setOf(-0.5f to -0.5f, 0.5f to 0.5f), squareCenters(0))
         assertEquals(setOf(0.5f to -0.5f, -0.5f to 0.5f), squareCenters(1))
@@ -108,9 +110,12 @@ class MeshBuilderTest {
 
     @Property
     fun `the normal is perpendicular to both edges and opposite to e1 x e2`(
-        @ForAll @FloatRange(min = -10f, max = 10f) ax: Float, @ForAll @FloatRange(min = -10f, max = 10f) ay: Float,
-        @ForAll @FloatRange(min = -10f, max = 10f) bx: Float, @ForAll @FloatRange(min = -10f, max = 10f) bz: Float,
-        @ForAll @FloatRange(min = -10f, max = 10f) cy: Float, @ForAll @FloatRange(min = -10f, max = 10f) cz: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) ax: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) ay: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) bx: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) bz: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) cy: Float,
+        @ForAll @FloatRange(min = -10f, max = 10f) cz: Float
     ) {
         val p1 = Vector3f(ax, ay, 0f)
         val p2 = Vector3f(bx, 0f, bz)

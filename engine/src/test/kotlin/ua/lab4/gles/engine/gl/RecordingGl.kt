@@ -31,12 +31,17 @@ class RecordingGl : Gl {
     fun reset() = calls.values.forEach { it[0] = 0 }
     fun total(prefix: String) = calls.filterKeys { it.startsWith(prefix) }.values.sumOf { it[0] }
 
-    override fun glGetError(): Int = nextError.also { nextError = GlConstants.GL_NO_ERROR; rec("glGetError") }
+    override fun glGetError(): Int = nextError.also {
+        nextError = GlConstants.GL_NO_ERROR
+        rec("glGetError")
+    }
     override fun glCreateShader(type: Int) = newId("glCreateShader")
     override fun glShaderSource(shader: Int, source: String) = rec("glShaderSource")
     override fun glCompileShader(shader: Int) = rec("glCompileShader")
     override fun glGetShaderi(shader: Int, pname: Int) = compileStatus.also { rec("glGetShaderi") }
-    override fun glGetShaderInfoLog(shader: Int) = "0:12: 'vColour' : undeclared identifier".also { rec("glGetShaderInfoLog") }
+    override fun glGetShaderInfoLog(
+        shader: Int
+    ) = "0:12: 'vColour' : undeclared identifier".also { rec("glGetShaderInfoLog") }
     override fun glDeleteShader(shader: Int) = rec("glDeleteShader")
     override fun glCreateProgram() = newId("glCreateProgram")
     override fun glAttachShader(program: Int, shader: Int) = rec("glAttachShader")
@@ -49,7 +54,10 @@ class RecordingGl : Gl {
         rec("glGetAttribLocation")
         return if (name == "vPosition") 0 else 1
     }
-    override fun glGetUniformLocation(program: Int, name: String) = uniformLocation(name).also { rec("glGetUniformLocation") }
+    override fun glGetUniformLocation(
+        program: Int,
+        name: String
+    ) = uniformLocation(name).also { rec("glGetUniformLocation") }
     override fun glUniform1f(location: Int, x: Float) = rec("glUniform1f")
     override fun glUniform3f(location: Int, x: Float, y: Float, z: Float) = rec("glUniform3f")
     override fun glUniformMatrix3fv(location: Int, value: FloatArray, offset: Int) = rec("glUniformMatrix3fv")
@@ -61,7 +69,14 @@ class RecordingGl : Gl {
     override fun glBindBuffer(target: Int, buffer: Int) = rec("glBindBuffer")
     override fun glBufferData(target: Int, data: FloatBuffer, usage: Int) = rec("glBufferData")
     override fun glDeleteBuffer(buffer: Int) = rec("glDeleteBuffer")
-    override fun glVertexAttribPointer(index: Int, size: Int, type: Int, normalized: Boolean, stride: Int, offset: Int) =
+    override fun glVertexAttribPointer(
+        index: Int,
+        size: Int,
+        type: Int,
+        normalized: Boolean,
+        stride: Int,
+        offset: Int
+    ) =
         rec("glVertexAttribPointer")
     override fun glEnableVertexAttribArray(index: Int) = rec("glEnableVertexAttribArray")
     override fun glViewport(x: Int, y: Int, width: Int, height: Int) = rec("glViewport")

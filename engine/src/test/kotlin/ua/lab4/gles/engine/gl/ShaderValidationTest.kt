@@ -1,5 +1,8 @@
 package ua.lab4.gles.engine.gl
 
+import java.io.File
+import java.nio.file.Path
+import java.util.concurrent.TimeUnit
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertNotEquals
 import org.junit.jupiter.api.DynamicTest
@@ -7,9 +10,6 @@ import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.TestFactory
 import org.junit.jupiter.api.io.TempDir
 import ua.lab4.gles.engine.lighting.LightingVariant
-import java.io.File
-import java.nio.file.Path
-import java.util.concurrent.TimeUnit
 
 /**
  * Every shader file, in every variant the engine builds, through glslangValidator (the Khronos reference front end;
@@ -20,9 +20,14 @@ class ShaderValidationTest {
     lateinit var dir: Path
 
     private fun validate(source: ShaderSource, extension: String): Pair<Int, String> {
-        val validator = listOf("/usr/bin/glslangValidator", "/usr/local/bin/glslangValidator").firstOrNull { File(it).canExecute() }
-            ?: error("glslangValidator not found: install the Debian package glslang-tools (./lab4 setup)")
-        val file = dir.resolve("${source.name.substringBefore('.').filter { it.isLetterOrDigit() }}-${System.nanoTime()}.$extension").toFile()
+        val validator =
+            listOf("/usr/bin/glslangValidator", "/usr/local/bin/glslangValidator").firstOrNull { File(it).canExecute() }
+                ?: error("glslangValidator not found: install the Debian package glslang-tools (./lab4 setup)")
+        val file = dir.resolve(
+            "${source.name.substringBefore('.').filter {
+                it.isLetterOrDigit()
+            }}-${System.nanoTime()}.$extension"
+        ).toFile()
         file.writeText(source.text)
         val process = ProcessBuilder(validator, file.path).redirectErrorStream(true).start()
         val output = process.inputStream.bufferedReader().readText()
@@ -50,7 +55,10 @@ class ShaderValidationTest {
 
     @Test
     fun `the validator catches a broken shader`() {
-        val broken = ShaderSource.fromText("broken.frag", "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vColour; }\n")
+        val broken = ShaderSource.fromText(
+            "broken.frag",
+            "#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vColour; }\n"
+        )
         val (exit, output) = validate(broken, "frag")
         assertNotEquals(0, exit, output)
     }

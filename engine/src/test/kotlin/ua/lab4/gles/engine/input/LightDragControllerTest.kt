@@ -96,7 +96,7 @@ class LightDragControllerTest {
 
     @Property(tries = 200)
     fun `any touch sequence keeps the light finite and inside the box`(
-        @ForAll("touches") samples: List<Tuple.Tuple3<Float, Float, Int>>,
+        @ForAll("touches") samples: List<Tuple.Tuple3<Float, Float, Int>>
     ) {
         val lab = lab(Mode.PYRAMID)
         for (s in samples) lab.touch(s.get1(), s.get2(), s.get3())
@@ -109,7 +109,7 @@ class LightDragControllerTest {
     fun touches(): Arbitrary<List<Tuple.Tuple3<Float, Float, Int>>> {
         val coordinate = Arbitraries.oneOf(
             Arbitraries.floats().between(-3000f, 5000f),
-            Arbitraries.of(Float.NaN, Float.POSITIVE_INFINITY, Float.NEGATIVE_INFINITY, 0f),
+            Arbitraries.of(Float.NaN, Float.POSITIVE_INFINITY, Float.NEGATIVE_INFINITY, 0f)
         )
         val count = Arbitraries.integers().between(-1, 4)
         return net.jqwik.api.Combinators.combine(coordinate, coordinate, count).`as` { x, y, c -> Tuple.of(x, y, c) }

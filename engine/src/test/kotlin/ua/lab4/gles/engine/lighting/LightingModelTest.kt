@@ -1,12 +1,12 @@
 package ua.lab4.gles.engine.lighting
 
+import kotlin.math.cos
+import kotlin.math.sin
+import kotlin.math.sqrt
 import org.joml.Vector3d
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Test
-import kotlin.math.cos
-import kotlin.math.sin
-import kotlin.math.sqrt
 
 /** Hand-computed values of the assignment's formulas. */
 class LightingModelTest {
@@ -42,7 +42,14 @@ class LightingModelTest {
     @Test
     fun `diffuse mode under the light at distance 1 is half of ka plus kd`() {
         val surface = Vector3f(1f, 0.5f, 0.25f)
-        val c = LightingModel.shade(Lighting.DIFFUSE, origin, up, Vector3d(0.0, 1.0, 0.0), Vector3d(0.0, 5.0, 5.0), surface)
+        val c = LightingModel.shade(
+            Lighting.DIFFUSE,
+            origin,
+            up,
+            Vector3d(0.0, 1.0, 0.0),
+            Vector3d(0.0, 5.0, 5.0),
+            surface
+        )
         // F(1) = 0.5; 0.5 * (0.3 + 0.7 * 1) * Cp
         assertEquals(0.5, c.x, 1e-6)
         assertEquals(0.25, c.y, 1e-6)

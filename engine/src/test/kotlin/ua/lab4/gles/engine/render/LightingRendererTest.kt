@@ -1,5 +1,6 @@
 package ua.lab4.gles.engine.render
 
+import java.lang.management.ManagementFactory
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertNotNull
 import org.junit.jupiter.api.Assertions.assertNull
@@ -7,7 +8,6 @@ import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.gl.RecordingGl
 import ua.lab4.gles.engine.scene.Mode
-import java.lang.management.ManagementFactory
 
 /** The renderer's contract without a GPU: what it calls, when, and what it allocates. */
 class LightingRendererTest {

@@ -1,5 +1,6 @@
 package ua.lab4.gles.engine.scene
 
+import kotlin.math.abs
 import net.jqwik.api.ForAll
 import net.jqwik.api.Property
 import net.jqwik.api.constraints.FloatRange
@@ -8,7 +9,6 @@ import org.joml.Matrix4f
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Test
-import kotlin.math.abs
 
 class FlightCameraTest {
     private fun assertVec(expected: Vector3f, actual: Vector3f) {
@@ -71,7 +71,10 @@ class FlightCameraTest {
 
     @Property(tries = 100)
     fun `the basis stays orthonormal after many moves`(
-        @ForAll @Size(max = 300) steps: List<@FloatRange(min = -400f, max = 400f) Float>,
+        @ForAll @Size(max = 300) steps: List<
+            @FloatRange(min = -400f, max = 400f)
+            Float
+            >
     ) {
         val camera = FlightCamera(Vector3f())
         steps.forEachIndexed { i, s ->

@@ -47,16 +47,31 @@ class LightingLabTest {
         restored.restore(snapshot)
         assertEquals(Mode.NINE_CUBES, restored.mode)
         for (mode in Mode.entries) {
-            assertTrue(lab.scenes.getValue(mode).saveState().contentEquals(restored.scenes.getValue(mode).saveState()), "$mode")
+            assertTrue(
+                lab.scenes.getValue(mode).saveState().contentEquals(restored.scenes.getValue(mode).saveState()),
+                "$mode"
+            )
         }
-        assertFalse(lab.scenes.getValue(Mode.DIFFUSE).saveState().contentEquals(LightingLab().scenes.getValue(Mode.DIFFUSE).saveState()))
+        assertFalse(
+            lab.scenes.getValue(
+                Mode.DIFFUSE
+            ).saveState().contentEquals(LightingLab().scenes.getValue(Mode.DIFFUSE).saveState())
+        )
     }
 
     @Test
     fun `a damaged snapshot is ignored`() {
         val lab = LightingLab()
         val fresh = lab.scenes.getValue(Mode.DIFFUSE).saveState()
-        lab.restore(LabSnapshot(Mode.SPECULAR, mapOf(Mode.DIFFUSE to floatArrayOf(1f), Mode.NINE_CUBES to FloatArray(5) { Float.NaN })))
+        lab.restore(
+            LabSnapshot(
+                Mode.SPECULAR,
+                mapOf(
+                    Mode.DIFFUSE to floatArrayOf(1f),
+                    Mode.NINE_CUBES to FloatArray(5) { Float.NaN }
+                )
+            )
+        )
         assertEquals(Mode.SPECULAR, lab.mode)
         assertTrue(fresh.contentEquals(lab.scenes.getValue(Mode.DIFFUSE).saveState()))
     }
