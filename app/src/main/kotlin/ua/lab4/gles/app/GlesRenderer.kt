@@ -9,7 +9,8 @@ import ua.lab4.gles.engine.scene.AnimationClock
 /**
  * GLSurfaceView.Renderer that forwards to the engine's [LightingRenderer]. onSurfaceCreated runs on every new EGL
  * context (first start and after a context loss) and rebuilds all GL objects there. [onFailure] is called on the
- * GL thread with the message when the shaders cannot be built. Called by GLSurfaceView on its GL thread only.
+ * GL thread whenever the engine's failure changes: with the message when the shaders cannot be built or a GL call
+ * failed, with null when a new surface brought it back. Called by GLSurfaceView on its GL thread only.
  */
 class GlesRenderer(
     val engine: LightingRenderer,

@@ -36,7 +36,7 @@ class MainActivity : Activity() {
     /** The options menu once created, so the checked item can follow the mode. */
     private var modeMenu: Menu? = null
 
-    /** Why the shaders could not be built on this device, once known; it stays on screen in every mode. */
+    /** Why nothing can be drawn (shaders or a GL error), or null; while set it stays on screen in every mode. */
     private var failure: String? = null
 
     /** The mode shown (the UI thread's copy; the engine's is on the GL thread). */

@@ -43,10 +43,11 @@ class HeadlessRenderer(val width: Int, val height: Int, highPrecision: Boolean =
         renderer.drawFrame(timeSeconds)
     }
 
-    /** Draws [mode] at [timeSeconds] and reads the picture back; throws if the shaders failed to build. */
+    /** Draws [mode] at [timeSeconds] and reads the picture back; throws if the renderer failed (shader, GL error). */
     fun render(mode: Mode, timeSeconds: Float = 0f): RgbaImage {
         renderer.failure?.let { throw IllegalStateException("renderer failed: $it") }
         draw(mode, timeSeconds)
+        renderer.failure?.let { throw IllegalStateException("renderer failed while drawing $mode: $it") }
         return target.read()
     }
 

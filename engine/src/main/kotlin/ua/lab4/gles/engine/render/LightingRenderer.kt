@@ -12,8 +12,8 @@ import ua.lab4.gles.engine.scene.Scene
  * [onSurfaceChanged] sets viewport and projection, [drawFrame] draws [lab]'s current scene at a time in seconds.
  * Steady-state frames allocate nothing and make no glGet* calls. Front faces are clockwise (glFrontFace(GL_CW)),
  * matching the mesh builder; back faces are culled.
- * If the shaders fail to build, [failure] holds the message and frames are cleared to [ERROR_COLOR] instead of
- * staying black. GL thread only.
+ * If the shaders fail to build, or a GL call fails, [failure] holds the message and frames are cleared to
+ * [ERROR_COLOR] instead of staying black or crashing. GL thread only.
  */
 class LightingRenderer(
     private val gl: Gl,
@@ -32,17 +32,16 @@ class LightingRenderer(
     fun onSurfaceCreated() {
         gpu = null
         failure = null
-        gpu = try {
-            GpuResources(gl, lab.scenes, highPrecision)
+        try {
+            gl.glEnable(GlConstants.GL_DEPTH_TEST)
+            gl.glDepthFunc(GlConstants.GL_LESS)
+            gl.glEnable(GlConstants.GL_CULL_FACE)
+            gl.glCullFace(GlConstants.GL_BACK)
+            gl.glFrontFace(GlConstants.GL_CW)
+            gpu = GpuResources(gl, lab.scenes, highPrecision)
         } catch (e: GlException) {
-            failure = e.message ?: e.toString()
-            null
+            fail(e)
         }
-        gl.glEnable(GlConstants.GL_DEPTH_TEST)
-        gl.glDepthFunc(GlConstants.GL_LESS)
-        gl.glEnable(GlConstants.GL_CULL_FACE)
-        gl.glCullFace(GlConstants.GL_BACK)
-        gl.glFrontFace(GlConstants.GL_CW)
     }
 
     /** The surface is now [width] × [height] pixels. */
@@ -51,18 +50,28 @@ class LightingRenderer(
         lab.resize(width, height)
     }
 
-    /** Draws one frame of the current scene at [timeSeconds] (the animation clock, seconds). */
+    /**
+     * Draws one frame of the current scene at [timeSeconds] (the animation clock, seconds). A GL error during the
+     * frame (reported by [CheckedGl][ua.lab4.gles.engine.gl.CheckedGl]) stops drawing and sets [failure] instead
+     * of crashing the GL thread; the next frames show [ERROR_COLOR] until the surface is created again.
+     */
     fun drawFrame(timeSeconds: Float) {
         val resources = gpu
-        if (resources == null) {
-            gl.glClearColor(ERROR_COLOR[0], ERROR_COLOR[1], ERROR_COLOR[2], 1f)
-            gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
-            return
+        try {
+            if (resources == null) {
+                clear(ERROR_COLOR)
+            } else {
+                drawScene(resources, timeSeconds)
+            }
+        } catch (e: GlException) {
+            fail(e)
         }
+    }
+
+    private fun drawScene(resources: GpuResources, timeSeconds: Float) {
         lab.update(timeSeconds)
         val scene = lab.scene
-        gl.glClearColor(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2], 1f)
-        gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
+        clear(BACKGROUND)
         val program = resources.program(scene.lighting.variant)
         program.beginFrame(lab.view, lab.projection, scene.lighting, scene.light, scene.camera.eye)
         val meshes = resources.meshes(scene.mode)
@@ -72,6 +81,17 @@ class LightingRenderer(
             meshes[i].draw()
         }
         if (scene.drawsLight) resources.point.draw(lab.view, lab.projection, scene.light, Scene.LIGHT_POINT_COLOR)
+    }
+
+    private fun clear(color: FloatArray) {
+        gl.glClearColor(color[0], color[1], color[2], 1f)
+        gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
+    }
+
+    /** Stops drawing: the GL objects are dropped (their context may be unusable) and [failure] says why. */
+    private fun fail(e: GlException) {
+        failure = e.message ?: e.toString()
+        gpu = null
     }
 
     /** Deletes the GL objects while their context is still current (desktop shutdown). */

@@ -88,6 +88,26 @@ class LightingRendererTest {
     }
 
     @Test
+    fun `a GL error while drawing stops drawing with a message instead of crashing`() {
+        val raw = RecordingGl()
+        val renderer = LightingRenderer(ua.lab4.gles.engine.gl.CheckedGl(raw)).apply {
+            onSurfaceCreated()
+            onSurfaceChanged(100, 200)
+        }
+        renderer.drawFrame(0f)
+        assertNull(renderer.failure)
+        raw.nextError = ua.lab4.gles.engine.gl.GlConstants.GL_OUT_OF_MEMORY
+        renderer.drawFrame(0f) // must not throw
+        assertTrue(renderer.failure!!.contains("GL_OUT_OF_MEMORY"), renderer.failure)
+        raw.reset()
+        renderer.drawFrame(0f)
+        assertEquals(LightingRenderer.ERROR_COLOR.toList(), raw.lastClearColor.take(3))
+        assertEquals(0, raw.count("glDrawArrays"))
+        renderer.onSurfaceCreated() // a new surface brings it back
+        assertNull(renderer.failure)
+    }
+
+    @Test
     fun `back faces are culled with clockwise front faces`() {
         val gl = RecordingGl()
         started(gl)
