@@ -46,6 +46,7 @@ class ApkIT {
         assertTrue(badging.contains("uses-gl-es: '0x30002'"), badging)
         assertTrue(badging.contains("launchable-activity: name='ua.lab4.gles.app.MainActivity'"), badging)
         assertTrue(badging.contains("application-label:'Lab4_GLES'"), badging)
+        assertTrue(badging.contains("icon='res/drawable/ic_launcher.xml'"), badging)
     }
 
     @ParameterizedTest

@@ -37,8 +37,14 @@ object ShotReport {
             "attenuationKq" to if (l.variant.attenuated) l.attenuation else 0f
         )
         file.absoluteFile.parentFile?.mkdirs()
-        file.writeText(gson.toJson(report) + "\n")
+        file.writeText(compactNumberArrays(gson.toJson(report)) + "\n")
     }
 
     private fun vec(v: Vector3fc) = listOf(v.x(), v.y(), v.z())
+
+    /** Pretty JSON, but each array of numbers on one line (a matrix reads as 16 numbers, not 16 lines). */
+    private fun compactNumberArrays(json: String): String =
+        Regex("""\[\s*(-?[\d.eE+-]+(?:,\s*-?[\d.eE+-]+)*)\s*]""").replace(json) { m ->
+            "[" + m.groupValues[1].split(',').joinToString(", ") { it.trim() } + "]"
+        }
 }
