@@ -27,14 +27,6 @@ class HeadlessRenderer(val width: Int, val height: Int, highPrecision: Boolean =
         renderer.onSurfaceChanged(width, height)
     }
 
-    /** Simulates a context loss and the rebuild that onSurfaceCreated does after it. */
-    fun recreateSurface() {
-        context.makeCurrent()
-        target.bind()
-        renderer.onSurfaceCreated()
-        renderer.onSurfaceChanged(width, height)
-    }
-
     /** Draws [mode] at [timeSeconds] without reading back (the benchmark). */
     fun draw(mode: Mode, timeSeconds: Float = 0f) {
         lab.select(mode)

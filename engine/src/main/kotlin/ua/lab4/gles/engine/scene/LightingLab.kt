@@ -32,7 +32,7 @@ class LightingLab {
     /** Projection of the current view size, column-major. */
     val projection: Matrix4fc get() = projectionMatrix
 
-    /** The current scene's view matrix (after the last [update] or input). */
+    /** The current scene's view matrix, kept current by every call that can change the camera or the mode. */
     val view: Matrix4fc get() = viewMatrix
 
     /** projection × view. */
@@ -60,7 +60,6 @@ class LightingLab {
 
     /** One touch sample for the current scene (see [Scene.touch]); returns true when something changed. */
     fun touch(x: Float, y: Float, pointerCount: Int): Boolean {
-        refreshView()
         val changed = scene.touch(x, y, pointerCount, width, height, viewProjectionMatrix)
         if (changed) refreshView()
         return changed
