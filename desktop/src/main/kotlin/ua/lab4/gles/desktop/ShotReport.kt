@@ -12,9 +12,10 @@ object ShotReport {
     private val gson = GsonBuilder().setPrettyPrinting().serializeSpecialFloatingPointValues().create()
 
     /** Writes [file] describing [lab]'s current scene at [timeSeconds]. */
-    fun write(file: File, lab: LightingLab, timeSeconds: Float) {
+    fun write(file: File, lab: LightingLab, timeSeconds: Float, probe: ProbeReport? = null) {
         val scene = lab.scene
         val l = scene.lighting
+        val c = scene.controls
         val report = linkedMapOf(
             "mode" to scene.mode.name,
             "width" to lab.width,
@@ -27,7 +28,16 @@ object ShotReport {
             "lightDrawn" to scene.drawsLight,
             "lightColor" to vec(l.lightColor),
             "ambientColor" to vec(l.ambientColor),
-            "surfaceColors" to scene.objects.map { vec(it.color) },
+            "surfaceColors" to scene.objects.indices.map { vec(scene.surfaceColorOf(it)) },
+            "lightHue" to vec(c.lightColor),
+            "intensity" to c.intensity,
+            "terms" to linkedMapOf(
+                "ambient" to c.ambientOn,
+                "diffuse" to c.diffuseOn,
+                "specular" to c.specularOn,
+                "attenuation" to c.attenuationOn
+            ),
+            "defaults" to (c == scene.defaultControls),
             "variant" to l.variant.name,
             "ka" to l.ka,
             "kd" to l.kd,
@@ -36,6 +46,7 @@ object ShotReport {
             "attenuation" to if (l.variant.attenuated) "1 / (1 + ${l.attenuation} * D^2)" else "none",
             "attenuationKq" to if (l.variant.attenuated) l.attenuation else 0f
         )
+        if (probe != null) report["probe"] = probe.toMap()
         file.absoluteFile.parentFile?.mkdirs()
         file.writeText(compactNumberArrays(gson.toJson(report)) + "\n")
     }

@@ -19,79 +19,12 @@ fun Mode.shotName(): String = when (this) {
     Mode.NINE_CUBES -> "cubes"
 }
 
-private const val USAGE = """usage: ./lab4 shots [--out DIR] [--size WxH] [--light x,y,z] [--time SECONDS] [--components] [--gif]
-Renders every mode headless (EGL on Mesa) to DIR (default out/shots): diffuse.png, specular.png, pyramid.png,
-cubes.png and pyramid-t<seconds>.png frames, each with a .json of what was rendered.
-  --components  also each mode's terms: <mode>-ambient, -diffuse, -specular (where the mode has them), -sum, and
-                for the attenuated modes the same without F(D) (-noF): the assignment's three-components figure
-  --gif         also pyramid-turn.gif: one full turn (8 s) at 20 frames a second"""
-
-/** Parsed command line of `./lab4 shots`. */
-data class ShotsOptions(
-    val out: File = File("out/shots"),
-    val width: Int = 1080,
-    val height: Int = 2400,
-    val light: List<Float>? = null,
-    val time: Float = 0.2f,
-    val components: Boolean = false,
-    val gif: Boolean = false
-) {
-    companion object {
-        /** Parses [args]; throws IllegalArgumentException with a readable message. */
-        fun parse(args: Array<String>): ShotsOptions {
-            var o = ShotsOptions()
-            var i = 0
-            fun value(): String = args.getOrNull(++i) ?: throw IllegalArgumentException("${args[i - 1]} needs a value")
-            while (i < args.size) {
-                when (val a = args[i]) {
-                    "--out" -> o = o.copy(out = File(value()))
-
-                    "--size" -> {
-                        val v = value()
-                        val parts = v.lowercase().split("x").map { it.toIntOrNull() }
-                        require(
-                            parts.size == 2 && parts.all {
-                                it != null && it in 16..8192
-                            }
-                        ) { "--size wants WxH, got $v" }
-                        o = o.copy(width = parts[0]!!, height = parts[1]!!)
-                    }
-
-                    "--light" -> {
-                        val v = value()
-                        val parts = v.split(",").map { it.trim().toFloatOrNull() }
-                        require(
-                            parts.size == 3 && parts.all {
-                                it != null && it.isFinite()
-                            }
-                        ) { "--light wants x,y,z, got $v" }
-                        o = o.copy(light = parts.map { it!! })
-                    }
-
-                    "--time" -> {
-                        val v = value()
-                        val t = v.toFloatOrNull()
-                        require(t != null && t.isFinite() && t >= 0f) { "--time wants seconds >= 0, got $v" }
-                        o = o.copy(time = t)
-                    }
-
-                    "--components" -> o = o.copy(components = true)
-
-                    "--gif" -> o = o.copy(gif = true)
-
-                    "-h", "--help" -> throw IllegalArgumentException(USAGE)
-
-                    else -> throw IllegalArgumentException("unknown option $a\n$USAGE")
-                }
-                i++
-            }
-            return o
-        }
-    }
-}
-
-/** `./lab4 shots`: see [USAGE]. */
+/** `./lab4 shots`: see [SHOTS_USAGE]. */
 fun main(args: Array<String>) {
+    if (args.any { it == "-h" || it == "--help" }) {
+        println(SHOTS_USAGE)
+        return
+    }
     val options = try {
         ShotsOptions.parse(args)
     } catch (e: IllegalArgumentException) {
@@ -101,38 +34,68 @@ fun main(args: Array<String>) {
     renderShots(options)
 }
 
-/** Renders what [options] ask for (see [USAGE]); the report uses it too. */
+/** Renders what [options] ask for (see [SHOTS_USAGE]); the report uses it too. */
 fun renderShots(options: ShotsOptions) {
     withGlesDriver("shots") { HeadlessRenderer(options.width, options.height) }.use { r ->
         println("rendering on ${r.context.renderer}, ${r.context.version}")
         options.light?.let { (x, y, z) ->
             r.lab.scenes.values.filterIsInstance<LitByDraggedLight>().forEach { it.lightDrag.set(x, y, z) }
         }
-        val frames = Mode.entries.map { Triple(it.shotName(), it, options.time) } +
-            PYRAMID_FRAME_TIMES.map { t -> Triple("pyramid-t${"%.1f".format(Locale.ROOT, t)}", Mode.PYRAMID, t) }
+        if (options.changesLighting) {
+            for (scene in r.lab.scenes.values) scene.controls = options.controls(scene.defaultControls)
+        }
+        val modes = options.mode?.let { listOf(it) } ?: Mode.entries
+        val frames = modes.map { Triple(it.shotName(), it, options.time) } +
+            if (options.mode != null) {
+                emptyList()
+            } else {
+                PYRAMID_FRAME_TIMES.map { t -> Triple("pyramid-t${"%.1f".format(Locale.ROOT, t)}", Mode.PYRAMID, t) }
+            }
         for ((stem, mode, t) in frames) {
             val png = File(options.out, "$stem.png")
-            r.render(mode, t).savePng(png)
-            ShotReport.write(File(options.out, "$stem.json"), r.lab, t)
-            println("wrote $png")
+            val probe = options.probe?.let { (x, y) -> probeShot(r, mode, t, x, y) }
+            val image = r.render(mode, t)
+            probe?.read(r.renderer, image)
+            image.savePng(png)
+            ShotReport.write(File(options.out, "$stem.json"), r.lab, t, probe)
+            println(
+                "wrote $png" + (
+                    probe?.let { p ->
+                        " (probe at ${p.pixel.joinToString(",")}: ${p.summary()})"
+                    } ?: ""
+                    )
+            )
+            r.lab.clearProbe()
         }
         if (options.components) writeComponents(r, options)
         if (options.gif) writePyramidTurn(r, options)
     }
 }
 
+/**
+ * Places the probe at pixel ([x], [y]) of [mode] at [t] (one frame first, so the matrices and the pyramid's turn are
+ * those of the picture); the numbers are read from the next frame, the one saved, by the caller.
+ */
+private fun probeShot(r: HeadlessRenderer, mode: Mode, t: Float, x: Int, y: Int): ProbeReport {
+    r.draw(mode, t)
+    val hit = r.lab.probeAt(x + 0.5f, y + 0.5f)
+    if (!hit) println("probe: no surface at pixel $x,$y in ${mode.shotName()} (background)")
+    return ProbeReport(x, y, hit)
+}
+
 /** Every mode's term figures ([termFigures]): same view and light, PNG + JSON each. */
 private fun writeComponents(r: HeadlessRenderer, options: ShotsOptions) {
-    for (mode in Mode.entries) {
+    for (mode in options.mode?.let { listOf(it) } ?: Mode.entries) {
         val scene = r.lab.scenes.getValue(mode)
-        for ((name, lighting) in termFigures(scene.defaultLighting)) {
-            scene.lighting = lighting
+        val own = scene.controls
+        for ((name, controls) in termFigures(own)) {
+            scene.controls = controls
             val stem = "${mode.shotName()}-$name"
             r.render(mode, options.time).savePng(File(options.out, "$stem.png"))
             ShotReport.write(File(options.out, "$stem.json"), r.lab, options.time)
             println("wrote ${File(options.out, "$stem.png")}")
         }
-        scene.lighting = scene.defaultLighting
+        scene.controls = own
     }
 }
 

@@ -1,5 +1,6 @@
 package ua.lab4.gles.engine.lighting
 
+import kotlin.math.acos
 import kotlin.math.max
 import kotlin.math.pow
 import org.joml.Vector3d
@@ -30,7 +31,7 @@ object LightingModel {
     /** F(D) = 1 / (1 + kq·D²). */
     fun attenuation(distance: Double, kq: Double): Double = 1.0 / (1.0 + kq * distance * distance)
 
-    /** The colour of a surface point, each channel unclamped. */
+    /** The colour of a surface point, each channel unclamped ([evaluate]'s [PhongTerms.color]). */
     fun shade(
         lighting: Lighting,
         point: Vector3dc,
@@ -38,24 +39,48 @@ object LightingModel {
         light: Vector3dc,
         eye: Vector3dc,
         surface: Vector3fc
-    ): Vector3d {
+    ): Vector3d = Vector3d(evaluate(lighting, point, normal, light, eye, surface, PhongTerms()).color)
+
+    /**
+     * Every quantity of the formula at [point] into [into] (returned): N, L, R, V, cosθ, cosα, cosᵖα, θ, α, D, F(D)
+     * and each term. Terms the variant lacks are 0, F is 1 when it does not dim. No allocation.
+     */
+    @Suppress("LongParameterList")
+    fun evaluate(
+        lighting: Lighting,
+        point: Vector3dc,
+        normal: Vector3dc,
+        light: Vector3dc,
+        eye: Vector3dc,
+        surface: Vector3fc,
+        into: PhongTerms
+    ): PhongTerms = into.apply {
         val v = lighting.variant
-        val cosT = cosTheta(point, normal, light)
-        val spec = if (v.specular) cosAlpha(point, normal, light, eye).pow(lighting.shininess.toDouble()) else 0.0
-        val f = if (v.attenuated) attenuation(point.distance(light), lighting.attenuation.toDouble()) else 1.0
+        this.point.set(point)
+        this.normal.set(normal).normalize()
+        toLight.set(light).sub(point)
+        distance = toLight.length()
+        toLight.normalize()
+        toEye.set(eye).sub(point).normalize()
+        val nDotL = this.normal.dot(toLight)
+        reflected.set(this.normal).mul(2.0 * nDotL).sub(toLight) // reflect(-L, N)
+        val eDotR = toEye.dot(reflected)
+        cosTheta = max(nDotL, 0.0)
+        cosAlpha = if (nDotL <= 0.0) 0.0 else max(eDotR, 0.0)
+        thetaDegrees = Math.toDegrees(acos(nDotL.coerceIn(-1.0, 1.0)))
+        alphaDegrees = Math.toDegrees(acos(eDotR.coerceIn(-1.0, 1.0)))
+        cosAlphaPowP = cosAlpha.pow(lighting.shininess.toDouble())
+        attenuation = if (v.attenuated) attenuation(distance, lighting.attenuation.toDouble()) else 1.0
+        val f = attenuation
         val c = lighting.lightColor
         val a = lighting.ambientColor
-        fun channel(cp: Float, ci: Float, ca: Float): Double {
-            var sum = lighting.ka * ca.toDouble() * cp
-            if (v.diffuse) sum += lighting.kd * cosT * ci * cp
-            if (v.specular) sum += lighting.ks * spec * ci
-            return f * sum
-        }
-        return Vector3d(
-            channel(surface.x(), c.x(), a.x()),
-            channel(surface.y(), c.y(), a.y()),
-            channel(surface.z(), c.z(), a.z())
-        )
+        val ka = lighting.ka * f
+        ambient.set(ka * a.x() * surface.x(), ka * a.y() * surface.y(), ka * a.z() * surface.z())
+        val kd = if (v.diffuse) lighting.kd * cosTheta * f else 0.0
+        diffuse.set(kd * c.x() * surface.x(), kd * c.y() * surface.y(), kd * c.z() * surface.z())
+        val ks = if (v.specular) lighting.ks * cosAlphaPowP * f else 0.0
+        specular.set(ks * c.x(), ks * c.y(), ks * c.z())
+        color.set(ambient).add(diffuse).add(specular)
     }
 
     /** An unclamped channel as an RGBA8 framebuffer stores it: clamped to [0, 1], times 255, rounded. */

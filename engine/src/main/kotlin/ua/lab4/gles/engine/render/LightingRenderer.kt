@@ -2,10 +2,12 @@ package ua.lab4.gles.engine.render
 
 import org.joml.Matrix4f
 import org.joml.Matrix4fc
+import org.joml.Vector4f
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.gl.GlException
 import ua.lab4.gles.engine.gl.ShaderBuildException
+import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Scene
 
@@ -33,6 +35,15 @@ class LightingRenderer(
 
     /** The clear colour last set (a context keeps it): set again only when it changes. */
     private var clearColor: FloatArray? = null
+
+    /** The probed point's quantities, filled in by every frame that shows the probe ([probeShown]); GL thread. */
+    val probeTerms = PhongTerms()
+
+    /** Whether the last frame drew a probe (then [probeTerms] are its numbers). */
+    var probeShown = false
+        private set
+    private val probeClip = Vector4f()
+    private val probeWindow = FloatArray(2)
 
     /** Why frames show [ERROR_COLOR] (shaders not built, or a GL call failed), or null when all is well. */
     var failure: RenderFailure? = null
@@ -98,17 +109,46 @@ class LightingRenderer(
         drawObjects(resources, lab.scene, lab.view, lab.projection)
     }
 
-    /** Every object of [scene], front to back as the scene lists them, then the light point. */
+    /** Every object of [scene], front to back as the scene lists them, then the light point and the probe. */
     private fun drawObjects(resources: GpuResources, scene: Scene, view: Matrix4fc, projection: Matrix4fc) {
         val program = resources.program(scene.lighting.variant)
         program.beginFrame(view, projection, scene.lighting, scene.light, scene.camera.eye)
         val meshes = resources.meshes(scene.mode)
         val objects = scene.objects
         for (i in objects.indices) {
-            program.setObject(objects[i].model, objects[i].color)
+            program.setObject(objects[i].model, scene.surfaceColorOf(i))
             meshes[i].draw()
         }
-        if (scene.drawsLight) resources.point.draw(view, projection, scene.light, scene.lighting.pointColor)
+        val probed = scene.probe.read(scene, probeTerms)
+        probeShown = probed
+        if (!scene.drawsLight && !probed) return
+        val markers = resources.point
+        if (probed) projectProbe(scene.probe.worldPoint(scene))
+        markers.begin(view, projection, probed, probeWindow[0], probeWindow[1])
+        if (scene.drawsLight) markers.drawLight(scene.light, scene.lighting.pointColor)
+        if (probed) drawProbe(markers, scene)
+    }
+
+    /** N, L, R and V as arrows from the probed point, over everything (no depth test, both sides of each ribbon). */
+    private fun drawProbe(markers: PointProgram, scene: Scene) {
+        val origin = scene.probe.worldPoint(scene)
+        val length = origin.distance(scene.camera.eye) * ARROW_PER_DISTANCE
+        gl.glDisable(GlConstants.GL_DEPTH_TEST)
+        gl.glDisable(GlConstants.GL_CULL_FACE)
+        markers.drawArrow(origin, probeTerms.normal, length, ProbeColors.NORMAL)
+        markers.drawArrow(origin, probeTerms.toLight, length, ProbeColors.TO_LIGHT)
+        markers.drawArrow(origin, probeTerms.reflected, length, ProbeColors.REFLECTED)
+        markers.drawArrow(origin, probeTerms.toEye, length, ProbeColors.TO_EYE)
+        gl.glEnable(GlConstants.GL_CULL_FACE)
+        gl.glEnable(GlConstants.GL_DEPTH_TEST)
+    }
+
+    /** The probed world point [p] in window pixels (origin bottom-left, as gl_FragCoord) into [probeWindow]. */
+    private fun projectProbe(p: org.joml.Vector3fc) {
+        lab.viewProjection.transform(probeClip.set(p, 1f))
+        val w = probeClip.w.takeIf { it > 0f } ?: Float.NaN
+        probeWindow[0] = (probeClip.x / w + 1f) * 0.5f * lab.width
+        probeWindow[1] = (probeClip.y / w + 1f) * 0.5f * lab.height
     }
 
     /**
@@ -146,6 +186,9 @@ class LightingRenderer(
     }
 
     companion object {
+        /** Probe arrows are this fraction of their distance from the eye: the same size on screen anywhere. */
+        const val ARROW_PER_DISTANCE = 0.22f
+
         /** Clear colour of a working frame: near black, so attenuated scenes fade into darkness. */
         val BACKGROUND = floatArrayOf(0.02f, 0.02f, 0.03f)
 

@@ -6,6 +6,8 @@ import ua.lab4.gles.engine.camera.CoveredEdges
 import ua.lab4.gles.engine.camera.Projection
 import ua.lab4.gles.engine.input.GestureRouter
 import ua.lab4.gles.engine.input.TouchInput
+import ua.lab4.gles.engine.lighting.LightingControls
+import ua.lab4.gles.engine.lighting.LightingPreset
 
 /**
  * The app's state without GL: the four scenes, the current [mode], the view size and matrices, touch routing
@@ -35,6 +37,18 @@ class LightingLab {
     private val viewProjectionMatrix = Matrix4f()
     private val router = GestureRouter()
     private val input = TouchInput()
+    private val picker = SurfacePicker()
+
+    /**
+     * The probe switch: while on, a one-pointer drag (not in the edge strip) places the current scene's vector probe
+     * under the finger instead of moving the light or the camera; height/pitch adjusting works as before. Turning it
+     * on or off ends every gesture. Turning it off keeps the probes where they are (they stay drawn).
+     */
+    var probing: Boolean = false
+        set(value) {
+            if (value != field) endGestures()
+            field = value
+        }
 
     /** Projection of the current view size, column-major. */
     val projection: Matrix4fc get() = projectionMatrix
@@ -107,10 +121,31 @@ class LightingLab {
         input.adjusts = router.adjusts(x, y, pointerCount, width, height)
         input.width = width
         input.height = height
+        if (probing && !input.adjusts && pointerCount >= 1) return probeAt(x, y)
         val changed = scene.touch(input, viewProjectionMatrix)
         if (changed) refreshView()
         return changed
     }
+
+    /**
+     * Places the current scene's probe on the surface under ([x], [y]) (pixels, origin top-left; a pixel's centre is
+     * +0.5); false, the probe unchanged, when nothing is there.
+     */
+    fun probeAt(x: Float, y: Float): Boolean = picker.pick(scene, viewProjectionMatrix, x, y, width, height)
+
+    /** Removes the current scene's probe; true when there was one. */
+    fun clearProbe(): Boolean = scene.probe.active.also { scene.probe.clear() }
+
+    /** Sets the current scene's workbench [controls]; returns true when they changed. */
+    fun setControls(controls: LightingControls): Boolean {
+        if (controls == scene.controls) return false
+        scene.controls = controls
+        return true
+    }
+
+    /** Applies [preset] to the current scene's controls ([LightingPreset.MODE_DEFAULT] is Reset). */
+    fun applyPreset(preset: LightingPreset): Boolean =
+        setControls(preset.applyTo(scene.controls, scene.defaultControls))
 
     private fun endGestures() {
         router.reset()
@@ -129,12 +164,24 @@ class LightingLab {
     }
 
     /** Everything touch and the menu change, for saving across rotation and process death. */
-    fun snapshot(): LabSnapshot = LabSnapshot(mode, Mode.entries.associateWith { scenes.getValue(it).saveState() })
+    fun snapshot(): LabSnapshot = LabSnapshot(
+        mode,
+        Mode.entries.associateWith { scenes.getValue(it).saveState() },
+        Mode.entries.associateWith { scenes.getValue(it).controls.toFloats() },
+        Mode.entries.associateWith { scenes.getValue(it).probe.saveState() },
+        probing
+    )
 
     /** Restores a [snapshot]. */
     fun restore(snapshot: LabSnapshot) {
         endGestures()
         for ((m, state) in snapshot.sceneStates) scenes[m]?.restoreState(state)
+        for ((m, state) in snapshot.controls) {
+            val s = scenes[m] ?: continue
+            s.controls = LightingControls.fromFloats(state) ?: s.defaultControls
+        }
+        for ((m, state) in snapshot.probes) scenes[m]?.let { it.probe.restoreState(state, it.objects.size) }
+        probing = snapshot.probing
         frameScenes()
         mode = snapshot.mode
         refreshView()
@@ -150,5 +197,15 @@ class LightingLab {
     }
 }
 
-/** The saved state of a [LightingLab]: the mode and each scene's [Scene.saveState]. */
-data class LabSnapshot(val mode: Mode, val sceneStates: Map<Mode, FloatArray>)
+/**
+ * The saved state of a [LightingLab]: the mode, each scene's [Scene.saveState], its workbench controls
+ * ([LightingControls.toFloats]) and probe ([VectorProbe.saveState]), and the probe switch. Modes missing from a map
+ * keep what they have.
+ */
+data class LabSnapshot(
+    val mode: Mode,
+    val sceneStates: Map<Mode, FloatArray>,
+    val controls: Map<Mode, FloatArray> = emptyMap(),
+    val probes: Map<Mode, FloatArray> = emptyMap(),
+    val probing: Boolean = false
+)

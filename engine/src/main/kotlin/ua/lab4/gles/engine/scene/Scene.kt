@@ -6,6 +6,7 @@ import ua.lab4.gles.engine.camera.Camera
 import ua.lab4.gles.engine.camera.CoveredEdges
 import ua.lab4.gles.engine.input.TouchInput
 import ua.lab4.gles.engine.lighting.Lighting
+import ua.lab4.gles.engine.lighting.LightingControls
 
 /**
  * One mode's world: its objects, camera, light and lighting, whether it animates, and how touch changes it.
@@ -15,17 +16,31 @@ sealed class Scene(val mode: Mode, lighting: Lighting) {
     /** The mode's own coefficients, as the assignment sets them. */
     val defaultLighting: Lighting = lighting
 
+    /** The workbench's controls that draw exactly [defaultLighting] (what Reset goes back to). */
+    val defaultControls: LightingControls = LightingControls.of(lighting)
+
     /**
-     * The coefficients drawn now: [defaultLighting] unless changed (the report's term-by-term figures). Its
-     * variant must stay the mode's: the variant picks the shader, the coefficients only switch terms off.
+     * The workbench's coefficients, switches and colours for this mode; setting them sets [lighting] and
+     * [surfaceColor], which is what the renderer draws.
      */
-    var lighting: Lighting = lighting
+    var controls: LightingControls = defaultControls
         set(value) {
-            require(value.variant == defaultLighting.variant) {
-                "$mode draws ${defaultLighting.variant}, not ${value.variant}"
-            }
             field = value
+            lighting = if (value == defaultControls) defaultLighting else value.toLighting()
         }
+
+    /** The coefficients drawn now, from [controls] ([defaultLighting] until they change). */
+    var lighting: Lighting = lighting
+        private set
+
+    /** The colour every object is drawn in instead of its own, or null for the objects' own colours. */
+    val surfaceColor: Vector3fc? get() = controls.surfaceColor
+
+    /** The colour Cp [objects]`[index]` is drawn in: [surfaceColor] or the object's own. */
+    fun surfaceColorOf(index: Int): Vector3fc = surfaceColor ?: objects[index].color
+
+    /** The vector probe's surface point in this scene (inactive until placed). */
+    val probe = VectorProbe()
 
     /** What to draw, in order. */
     abstract val objects: List<SceneObject>

@@ -1,0 +1,140 @@
+package ua.lab4.gles.engine.lighting
+
+import org.joml.Vector3f
+import org.joml.Vector3fc
+
+/**
+ * What the workbench panel sets, one set per mode: the coefficients, an on/off switch per term, and the colours.
+ * A term that is switched off keeps its coefficient (switching it on again brings it back) but adds nothing:
+ * [toLighting] gives it 0. [lightColor] is the light's hue (channels 0-1), [intensity] is I, so the shader's C is
+ * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside the ranges
+ * below are rejected ([require]); [LightingControls.parse]-style callers turn that into one clear line.
+ */
+data class LightingControls(
+    val ka: Float,
+    val kd: Float,
+    val ks: Float,
+    /** The Phong exponent p, [MIN_SHININESS]..[MAX_SHININESS]. */
+    val shininess: Float,
+    /** kq of F(D) = 1 / (1 + kq·D²), 0..[MAX_KQ]; 0 is the same as no dimming. */
+    val kq: Float,
+    /** The light's intensity I, 0..[MAX_INTENSITY]. */
+    val intensity: Float,
+    val ambientOn: Boolean,
+    val diffuseOn: Boolean,
+    val specularOn: Boolean,
+    val attenuationOn: Boolean,
+    val lightColor: Vector3fc = WHITE,
+    val surfaceColor: Vector3fc? = null,
+    /** Nine Cubes: the ambient light is the light's own (Ca = C·I) and fades with it; elsewhere Ca is white. */
+    val ambientFollowsLight: Boolean = false
+) {
+    init {
+        require(ka.inUnit() && kd.inUnit() && ks.inUnit()) { "Ka, Kd and Ks must be 0-1 (got $ka, $kd, $ks)" }
+        require(shininess.isFinite() && shininess in MIN_SHININESS..MAX_SHININESS) {
+            "p must be $MIN_SHININESS-$MAX_SHININESS (got $shininess)"
+        }
+        require(kq.isFinite() && kq in 0f..MAX_KQ) { "kq must be 0-$MAX_KQ (got $kq)" }
+        require(intensity.isFinite() && intensity in 0f..MAX_INTENSITY) {
+            "the intensity I must be 0-$MAX_INTENSITY (got $intensity)"
+        }
+        require(lightColor.isColor()) { "the light colour's channels must be 0-1 (got $lightColor)" }
+        require(surfaceColor?.isColor() ?: true) { "the surface colour's channels must be 0-1 (got $surfaceColor)" }
+    }
+
+    /** Ka, Kd, Ks as they reach the shader: 0 for a term switched off. */
+    val effectiveKa: Float get() = if (ambientOn) ka else 0f
+    val effectiveKd: Float get() = if (diffuseOn) kd else 0f
+    val effectiveKs: Float get() = if (specularOn) ks else 0f
+
+    /** kq as it reaches the shader: 0 (F = 1) when F(D) is switched off. */
+    val effectiveKq: Float get() = if (attenuationOn) kq else 0f
+
+    /**
+     * The [Lighting] the renderer draws. The variant is the one with exactly the switched-on terms when there is one
+     * (so each mode's defaults draw with its own shader, as before the workbench); any other combination draws with
+     * the full shader and 0 for the terms that are off, which is the same formula.
+     */
+    fun toLighting(): Lighting {
+        val exact = LightingVariant.entries.firstOrNull {
+            it.diffuse == diffuseOn && it.specular == specularOn && it.attenuated == attenuationOn
+        }
+        val c = Vector3f(lightColor).mul(intensity)
+        return Lighting(
+            exact ?: LightingVariant.FULL_PHONG_ATTENUATED,
+            ka = effectiveKa,
+            kd = effectiveKd,
+            ks = effectiveKs,
+            shininess = shininess,
+            attenuation = effectiveKq,
+            lightColor = c,
+            ambientColor = if (ambientFollowsLight) Vector3f(c) else WHITE
+        )
+    }
+
+    /** This set as floats (saved across rotation and process death); [fromFloats] reads it back. */
+    fun toFloats(): FloatArray = floatArrayOf(
+        ka, kd, ks, shininess, kq, intensity,
+        ambientOn.bit(), diffuseOn.bit(), specularOn.bit(), attenuationOn.bit(),
+        lightColor.x(), lightColor.y(), lightColor.z(),
+        if (surfaceColor == null) 0f else 1f,
+        surfaceColor?.x() ?: 0f, surfaceColor?.y() ?: 0f, surfaceColor?.z() ?: 0f,
+        ambientFollowsLight.bit()
+    )
+
+    companion object {
+        const val MIN_SHININESS = 1f
+        const val MAX_SHININESS = 1000f
+        const val MAX_KQ = 2f
+        const val MAX_INTENSITY = 5f
+        private const val FLOATS = 18
+
+        val WHITE: Vector3fc = Vector3f(1f)
+
+        /**
+         * The controls that draw exactly [lighting] (a mode's defaults). Terms the mode lacks are switched off but
+         * get values that show at once when switched on: Ks 0.3 and p 200 (the Pyramid's), Kd 0.4, kq 1 (the
+         * assignment's 1/(1 + D²)).
+         */
+        fun of(lighting: Lighting): LightingControls {
+            val v = lighting.variant
+            val intensity = maxOf(lighting.lightColor.x(), lighting.lightColor.y(), lighting.lightColor.z())
+            return LightingControls(
+                ka = lighting.ka,
+                kd = if (v.diffuse) lighting.kd else DORMANT_KD,
+                ks = if (v.specular) lighting.ks else DORMANT_KS,
+                shininess = if (v.specular) lighting.shininess else DORMANT_SHININESS,
+                kq = if (v.attenuated) lighting.attenuation else 1f,
+                intensity = intensity,
+                ambientOn = true,
+                diffuseOn = v.diffuse,
+                specularOn = v.specular,
+                attenuationOn = v.attenuated,
+                lightColor = lighting.pointColor,
+                ambientFollowsLight = lighting.ambientColor == lighting.lightColor && intensity != 1f
+            )
+        }
+
+        /** Reads [toFloats]'s output; null when it has the wrong size or a value out of range. */
+        fun fromFloats(f: FloatArray): LightingControls? {
+            if (f.size != FLOATS) return null
+            return runCatching {
+                LightingControls(
+                    ka = f[0], kd = f[1], ks = f[2], shininess = f[3], kq = f[4], intensity = f[5],
+                    ambientOn = f[6] == 1f, diffuseOn = f[7] == 1f, specularOn = f[8] == 1f, attenuationOn = f[9] == 1f,
+                    lightColor = Vector3f(f[10], f[11], f[12]),
+                    surfaceColor = if (f[13] == 1f) Vector3f(f[14], f[15], f[16]) else null,
+                    ambientFollowsLight = f[17] == 1f
+                )
+            }.getOrNull()
+        }
+
+        private const val DORMANT_KD = 0.4f
+        private const val DORMANT_KS = 0.3f
+        private const val DORMANT_SHININESS = 200f
+
+        private fun Float.inUnit() = isFinite() && this in 0f..1f
+        private fun Vector3fc.isColor() = x().inUnit() && y().inUnit() && z().inUnit()
+        private fun Boolean.bit() = if (this) 1f else 0f
+    }
+}

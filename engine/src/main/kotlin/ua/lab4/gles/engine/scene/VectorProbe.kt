@@ -1,0 +1,94 @@
+package ua.lab4.gles.engine.scene
+
+import org.joml.Matrix3f
+import org.joml.Vector3d
+import org.joml.Vector3f
+import org.joml.Vector3fc
+import ua.lab4.gles.engine.lighting.LightingModel
+import ua.lab4.gles.engine.lighting.PhongTerms
+
+/**
+ * The workbench's vector probe: one point on one object of a scene, kept in that object's own coordinates, so it
+ * stays on its point when the light moves and turns with the pyramid. [read] gives the Phong quantities there from
+ * the same state the shader gets ([Scene.lighting], [Scene.light], the eye, the object's colour), computed by
+ * [LightingModel]. Scratch objects are reused: [read], [worldPoint] and [worldNormal] allocate nothing. GL thread only.
+ */
+class VectorProbe {
+    /** Index into the scene's objects, or -1 while nothing is probed. */
+    var objectIndex = -1
+        private set
+
+    /** Whether a point is probed. */
+    val active: Boolean get() = objectIndex >= 0
+
+    private val localPoint = Vector3f()
+    private val localNormal = Vector3f()
+    private val normalMatrix = Matrix3f()
+    private val worldPoint = Vector3f()
+    private val worldNormal = Vector3f()
+    private val pointD = Vector3d()
+    private val normalD = Vector3d()
+    private val lightD = Vector3d()
+    private val eyeD = Vector3d()
+
+    /** Probes the point [point] with the unit face normal [normal] of object [index], both in object coordinates. */
+    fun place(index: Int, point: Vector3fc, normal: Vector3fc) {
+        require(index >= 0 && point.isFinite && normal.isFinite) { "bad probe point" }
+        objectIndex = index
+        localPoint.set(point)
+        localNormal.set(normal).normalize()
+    }
+
+    /** Removes the probe. */
+    fun clear() {
+        objectIndex = -1
+    }
+
+    /** The probed point in world space now (the object may have moved); valid only while [active]. */
+    fun worldPoint(scene: Scene): Vector3fc = scene.objects[objectIndex].model.transformPosition(localPoint, worldPoint)
+
+    /** The unit surface normal there, world space (the object's normal matrix applied). */
+    fun worldNormal(scene: Scene): Vector3fc =
+        scene.objects[objectIndex].model.normal(normalMatrix).transform(localNormal, worldNormal).normalize()
+
+    /** Fills [into] with the formula's quantities at the probed point of [scene]; false (untouched) when inactive. */
+    fun read(scene: Scene, into: PhongTerms): Boolean {
+        if (!active || objectIndex >= scene.objects.size) return false
+        pointD.set(worldPoint(scene))
+        normalD.set(worldNormal(scene))
+        lightD.set(scene.light)
+        eyeD.set(scene.camera.eye)
+        LightingModel.evaluate(scene.lighting, pointD, normalD, lightD, eyeD, scene.surfaceColorOf(objectIndex), into)
+        return true
+    }
+
+    /** The probe as floats for saving: empty when inactive, else index, point, normal. */
+    fun saveState(): FloatArray = if (!active) {
+        FloatArray(0)
+    } else {
+        floatArrayOf(
+            objectIndex.toFloat(),
+            localPoint.x,
+            localPoint.y,
+            localPoint.z,
+            localNormal.x,
+            localNormal.y,
+            localNormal.z
+        )
+    }
+
+    /** Restores [saveState]'s output for a scene with [objectCount] objects; anything malformed clears the probe. */
+    fun restoreState(state: FloatArray, objectCount: Int) {
+        clear()
+        if (state.size != STATE_SIZE || state.any { !it.isFinite() }) return
+        val index = state[0].toInt()
+        val normal = Vector3f(state[4], state[5], state[6])
+        if (index.toFloat() != state[0] || index !in 0 until objectCount || normal.length() < MIN_NORMAL) return
+        place(index, Vector3f(state[1], state[2], state[3]), normal)
+    }
+
+    private companion object {
+        const val STATE_SIZE = 7
+        const val MIN_NORMAL = 1e-3f
+    }
+}
