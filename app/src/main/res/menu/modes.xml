@@ -1,6 +1,17 @@
 <?xml version="1.0" encoding="utf-8"?>
-<!-- The four modes, in the assignment's order; one checkable group so the current mode shows as checked. -->
+<!-- The workbench action, the probe switch, then the four modes in the assignment's order (one checkable group, so
+     the current mode shows as checked). -->
 <menu xmlns:android="http://schemas.android.com/apk/res/android">
+    <item
+        android:id="@+id/workbench"
+        android:icon="@drawable/ic_workbench"
+        android:showAsAction="ifRoom"
+        android:title="@string/menu_workbench" />
+    <item
+        android:id="@+id/probe"
+        android:checkable="true"
+        android:showAsAction="never"
+        android:title="@string/menu_probe" />
     <group android:id="@+id/mode_group" android:checkableBehavior="single">
         <item android:id="@+id/mode_diffuse" android:title="@string/mode_diffuse" android:showAsAction="never" />
         <item android:id="@+id/mode_specular" android:title="@string/mode_specular" android:showAsAction="never" />

@@ -4,8 +4,8 @@
     <string name="mode_specular">Дзеркальне освітлення</string>
     <string name="mode_pyramid">Піраміда</string>
     <string name="mode_nine_cubes">Девʼять кубів</string>
-    <string name="hint_diffuse">Фонова + дифузна складові, ослаблення 1/(1 + d²).\nРух пальцем: перемістити світло. Вгору/вниз у смузі біля правого краю (або двома пальцями): підняти чи опустити його.</string>
-    <string name="hint_specular">Фонова + дзеркальна складові (p = 200), без ослаблення.\nРух пальцем: перемістити світло. Вгору/вниз у смузі біля правого краю (або двома пальцями): підняти чи опустити його.</string>
+    <string name="hint_diffuse">Фонова + дифузна складові, ослаблення з квадратом відстані.\nРух пальцем: перемістити світло. Вгору/вниз у смузі біля правого краю (або двома пальцями): підняти чи опустити його.</string>
+    <string name="hint_specular">Фонова + дзеркальна складові, без ослаблення.\nРух пальцем: перемістити світло. Вгору/вниз у смузі біля правого краю (або двома пальцями): підняти чи опустити його.</string>
     <string name="hint_pyramid">Фонова + дифузна + дзеркальна складові з ослабленням.\nРух пальцем: перемістити світло. Вгору/вниз у смузі біля правого краю (або двома пальцями): підняти чи опустити його.</string>
     <string name="hint_nine_cubes">Світло в камері: близькі куби яскраві, далекі темні.\nВліво/вправо: поворот. Вгору/вниз: політ вперед/назад. Вгору/вниз у смузі біля правого краю (або двома пальцями): нахил.</string>
     <string name="strip_height">висота</string>
@@ -14,4 +14,29 @@
     <string name="render_failed_shaders">Шейдери не вдалося зібрати на цьому пристрої:\n%1$s</string>
     <string name="render_failed_gl">Виклик OpenGL ES завершився помилкою під час малювання:\n%1$s</string>
     <string name="no_surface_format">Немає поверхні RGBA8888 чи RGB565 з буфером глибини; малюю з %1$s.</string>
+    <string name="menu_workbench">Параметри</string>
+    <string name="menu_probe">Зонд</string>
+    <string name="probe_switch">Зонд</string>
+    <string name="probe_clear">Прибрати зонд</string>
+    <string name="reset">Скинути</string>
+    <string name="preset_diffuse_only">Тільки дифузне</string>
+    <string name="preset_diffuse_ambient">Дифузне + фонове</string>
+    <string name="preset_all_three">Усі три</string>
+    <string name="preset_mode">Набір завдання</string>
+    <string name="preset_cyan_on_yellow">Блакитне світло, жовта поверхня</string>
+    <string name="term_ambient">Фонова</string>
+    <string name="term_diffuse">Дифузна</string>
+    <string name="term_specular">Дзеркальна</string>
+    <string name="term_attenuation">F(D)</string>
+    <string name="label_light_color">Світло</string>
+    <string name="label_surface_color">Поверхня</string>
+    <string name="swatch_own">власний</string>
+    <string name="swatch_white">білий</string>
+    <string name="swatch_cyan">блакитний</string>
+    <string name="swatch_yellow">жовтий</string>
+    <string name="swatch_red">червоний</string>
+    <string name="swatch_green">зелений</string>
+    <string name="swatch_blue">синій</string>
+    <string name="hint_probing">Зонд увімкнено: торкніться поверхні, щоб виміряти в точці, ведіть пальцем, щоб пересунути. Вимкніть його, щоб знову рухати світло.</string>
+    <string name="probe_reading">Зонд: θ %1$s°, α %2$s°, cos θ %3$s, cosᵖ α %4$s, D %5$s, F(D) %6$s\nфонова %7$s + дифузна %8$s + дзеркальна %9$s = %10$s\nN біла, L жовта (до світла), R рожева (відбита), V блакитна (до ока)</string>
 </resources>

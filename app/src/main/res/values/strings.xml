@@ -5,8 +5,8 @@
     <string name="mode_specular">Specular lighting</string>
     <string name="mode_pyramid">Pyramid</string>
     <string name="mode_nine_cubes">Nine Cubes</string>
-    <string name="hint_diffuse">Ambient + diffuse, dimmed by 1/(1 + d²).\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
-    <string name="hint_specular">Ambient + specular (p = 200), no dimming.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
+    <string name="hint_diffuse">Ambient + diffuse, dimmed with the square of the distance.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
+    <string name="hint_specular">Ambient + specular, no dimming.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
     <string name="hint_pyramid">Ambient + diffuse + specular, dimmed by distance.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
     <string name="hint_nine_cubes">Light at the camera: near cubes bright, far ones dark.\nDrag left/right: turn. Drag up/down: fly forward/back. Drag up/down in the right edge strip (or with two fingers): pitch.</string>
     <string name="strip_height">height</string>
@@ -15,4 +15,30 @@
     <string name="render_failed_shaders">The shaders could not be built on this device:\n%1$s</string>
     <string name="render_failed_gl">An OpenGL ES call failed while drawing:\n%1$s</string>
     <string name="no_surface_format">No RGBA8888 or RGB565 surface with a depth buffer here; drawing with %1$s.</string>
+    <string name="slider_value" translatable="false">%1$s %2$s</string>
+    <string name="menu_workbench">Workbench</string>
+    <string name="menu_probe">Probe</string>
+    <string name="probe_switch">Probe</string>
+    <string name="probe_clear">Clear probe</string>
+    <string name="reset">Reset</string>
+    <string name="preset_diffuse_only">Diffuse only</string>
+    <string name="preset_diffuse_ambient">Diffuse + ambient</string>
+    <string name="preset_all_three">All three</string>
+    <string name="preset_mode">Assignment set</string>
+    <string name="preset_cyan_on_yellow">Cyan light, yellow surface</string>
+    <string name="term_ambient">Ambient</string>
+    <string name="term_diffuse">Diffuse</string>
+    <string name="term_specular">Specular</string>
+    <string name="term_attenuation">F(D)</string>
+    <string name="label_light_color">Light</string>
+    <string name="label_surface_color">Surface</string>
+    <string name="swatch_own">own</string>
+    <string name="swatch_white">white</string>
+    <string name="swatch_cyan">cyan</string>
+    <string name="swatch_yellow">yellow</string>
+    <string name="swatch_red">red</string>
+    <string name="swatch_green">green</string>
+    <string name="swatch_blue">blue</string>
+    <string name="hint_probing">Probe on: touch a surface to probe it, drag to move along it. Switch it off to move the light again.</string>
+    <string name="probe_reading">Probe: θ %1$s°, α %2$s°, cos θ %3$s, cosᵖ α %4$s, D %5$s, F(D) %6$s\nambient %7$s + diffuse %8$s + specular %9$s = %10$s\nN white, L yellow (to the light), R pink (mirrored), V cyan (to the eye)</string>
 </resources>

@@ -17,6 +17,8 @@ import ua.lab4.gles.engine.scene.AnimationClock
 class GlesRenderer(
     val engine: LightingRenderer,
     private val clock: AnimationClock,
+    /** Gets the vector probe's numbers after every frame (it passes on only changes). */
+    private val probeReadout: ProbeReadout? = null,
     private val onFailureChanged: (RenderFailure?) -> Unit
 ) : GLSurfaceView.Renderer {
     /** The failure last reported (GL thread). */
@@ -31,6 +33,7 @@ class GlesRenderer(
 
     override fun onDrawFrame(unused: GL10?) {
         engine.drawFrame(clock.elapsedSeconds())
+        probeReadout?.publish(engine.probeShown, engine.probeTerms)
         reportIfChanged()
     }
 

@@ -4,6 +4,7 @@ import android.annotation.SuppressLint
 import android.content.Context
 import android.opengl.GLSurfaceView
 import android.view.MotionEvent
+import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.AnimationClock
@@ -23,6 +24,8 @@ class LabSurfaceView(
     /** Owned by the GL thread once rendering starts. */
     val engine: LightingRenderer,
     clock: AnimationClock,
+    /** Where the GL thread leaves the vector probe's numbers for the hint. */
+    probeReadout: ProbeReadout?,
     onFailureChanged: (RenderFailure?) -> Unit,
     onNoSurfaceFormat: (List<ConfigSizes>) -> Unit
 ) : GLSurfaceView(context) {
@@ -36,7 +39,7 @@ class LabSurfaceView(
         setEGLConfigChooser(EglConfigChooser(onNoSurfaceFormat))
         preserveEGLContextOnPause = true
         setRenderer(
-            GlesRenderer(engine, clock) { failure ->
+            GlesRenderer(engine, clock, probeReadout) { failure ->
                 onFailureChanged(failure)
                 // One more frame, so a failure that happened mid-frame is on screen in the error colour at once.
                 requestRender()
@@ -50,6 +53,24 @@ class LabSurfaceView(
         renderMode = renderModeFor(mode)
         queueEvent {
             engine.lab.select(mode)
+            latestSnapshot = engine.lab.snapshot()
+        }
+        requestRender()
+    }
+
+    /** Sets [mode]'s workbench controls on the GL thread and redraws. */
+    fun setControls(mode: Mode, controls: LightingControls) = onGl { engine.lab.scenes.getValue(mode).controls = controls }
+
+    /** Turns the probe switch on or off on the GL thread (a one-pointer drag then probes instead of moving things). */
+    fun setProbing(on: Boolean) = onGl { engine.lab.probing = on }
+
+    /** Removes the current mode's probe on the GL thread. */
+    fun clearProbe() = onGl { engine.lab.clearProbe() }
+
+    /** Runs [change] on the GL thread, then publishes the snapshot and asks for a frame. */
+    private fun onGl(change: () -> Unit) {
+        queueEvent {
+            change()
             latestSnapshot = engine.lab.snapshot()
         }
         requestRender()

@@ -53,6 +53,20 @@ class MainActivity : Activity() {
     /** The one-pointer height/pitch control drawn along the GL view's right edge. */
     private var strip: EdgeStripView? = null
 
+    /** The lighting workbench (panel, probe numbers), or null on a device without OpenGL ES 3. */
+    var workbench: Workbench? = null
+        private set
+
+    /** Portrait: the hint with the panel under it, at the bottom. Landscape: the hint alone (the panel is beside). */
+    private lateinit var dock: LinearLayout
+
+    /** Landscape only: the column right of the scene (left of the edge strip) with the hint over the panel. */
+    private var side: LinearLayout? = null
+
+    /** Whether the workbench panel is open (saved across rotation). */
+    var panelOpen = false
+        private set
+
     /** The options menu once created, so the checked item can follow the mode. */
     private var modeMenu: Menu? = null
 
@@ -77,19 +91,81 @@ class MainActivity : Activity() {
         }
         val lab = restoreLab(savedInstanceState)
         mode = lab.mode
-        stage.addView(setupSurfaceView(lab), FrameLayout.LayoutParams(MATCH, MATCH))
+        val bench = Workbench(this, lab, ::showHint).also { workbench = it }
+        stage.addView(setupSurfaceView(lab, bench), FrameLayout.LayoutParams(MATCH, MATCH))
+        bench.view = glView
         stage.addView(EdgeStripView(this).also { strip = it }, FrameLayout.LayoutParams(MATCH, MATCH))
-        stage.addView(overlay, FrameLayout.LayoutParams(MATCH, WRAP, Gravity.BOTTOM))
-        overlay.addOnLayoutChangeListener { _, _, _, _, _, _, _, _, _ -> frameAroundOverlays() }
+        layOutHintAndPanel(bench.panel)
+        showPanel(savedInstanceState?.getBoolean(PANEL_OPEN, false) ?: false)
         showMode(mode)
     }
 
-    /** The start views are framed where neither the edge strip nor the hint covers the GL view. */
+    private val landscape: Boolean
+        get() = resources.configuration.orientation == android.content.res.Configuration.ORIENTATION_LANDSCAPE
+
+    /**
+     * Portrait: the hint and, under it, the panel (at most [PANEL_PORTRAIT_SHARE] of the screen's height) at the
+     * bottom. Landscape: a column down the right side, left of the edge strip ([PANEL_LANDSCAPE_SHARE] of the width),
+     * with the hint over the panel while it is open; the hint is at the bottom when it is closed. Either way the light
+     * and most of the scene stay visible.
+     */
+    private fun layOutHintAndPanel(panel: WorkbenchPanel) {
+        val metrics = resources.displayMetrics
+        dock = LinearLayout(this).apply { orientation = LinearLayout.VERTICAL }
+        if (landscape) {
+            val column = LinearLayout(this).apply { orientation = LinearLayout.VERTICAL }
+            column.addView(panel, LinearLayout.LayoutParams(MATCH, 0, 1f))
+            val width = (metrics.widthPixels * PANEL_LANDSCAPE_SHARE).toInt()
+            stage.addView(column, FrameLayout.LayoutParams(width, MATCH, Gravity.END or Gravity.TOP))
+            side = column
+        } else {
+            dock.addView(panel, LinearLayout.LayoutParams(MATCH, (metrics.heightPixels * PANEL_PORTRAIT_SHARE).toInt()))
+        }
+        stage.addView(dock, FrameLayout.LayoutParams(MATCH, WRAP, Gravity.BOTTOM))
+        val relayout = View.OnLayoutChangeListener { _, _, _, _, _, _, _, _, _ -> frameAroundOverlays() }
+        dock.addOnLayoutChangeListener(relayout)
+        panel.addOnLayoutChangeListener(relayout)
+        side?.addOnLayoutChangeListener(relayout)
+    }
+
+    /** Shows or hides the panel; in landscape the hint moves into the side column with it, and back. */
+    private fun showPanel(open: Boolean) {
+        val panel = workbench?.panel ?: return
+        panelOpen = open
+        panel.visibility = if (open) View.VISIBLE else View.GONE
+        (overlay.parent as? android.view.ViewGroup)?.removeView(overlay)
+        val column = side
+        val inColumn = column != null && open
+        overlay.setTextSize(TypedValue.COMPLEX_UNIT_SP, if (inColumn) HINT_TEXT_SIDE_SP else HINT_TEXT_SP)
+        if (column != null && inColumn) {
+            column.addView(overlay, 0, LinearLayout.LayoutParams(MATCH, WRAP))
+        } else {
+            dock.addView(overlay, 0, LinearLayout.LayoutParams(MATCH, WRAP))
+        }
+        column?.visibility = if (open) View.VISIBLE else View.GONE
+    }
+
+    /**
+     * The start views are framed where neither the edge strip, the hint nor the panel covers the GL view (in
+     * landscape the side column sits left of the strip).
+     */
     private fun frameAroundOverlays() {
         val view = glView ?: return
         if (view.width == 0 || view.height == 0) return
-        view.cover(EdgeStrip.width(view.width, view.height), overlay.height.toFloat())
+        val strip = EdgeStrip.width(view.width, view.height)
+        side?.let { c ->
+            val lp = c.layoutParams as FrameLayout.LayoutParams
+            if (lp.rightMargin != strip.toInt()) {
+                lp.rightMargin = strip.toInt()
+                c.layoutParams = lp
+            }
+        }
+        val column = side?.takeIf { it.visibility == View.VISIBLE }?.width ?: 0
+        view.cover(strip + column, if (dock.childCount > 0) dock.height.toFloat() else 0f)
     }
+
+    /** Opens or closes the workbench panel. */
+    fun togglePanel() = showPanel(!panelOpen)
 
     /** Toolbar over the stage; the window's insets become padding, so nothing sits under a system bar. */
     private fun setupScreen() {
@@ -136,13 +212,14 @@ class MainActivity : Activity() {
         return lab
     }
 
-    private fun setupSurfaceView(lab: LightingLab): LabSurfaceView {
+    private fun setupSurfaceView(lab: LightingLab, bench: Workbench): LabSurfaceView {
         val debuggable = applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
         val gl = if (debuggable) CheckedGl(AndroidGl()) else AndroidGl()
         val view = LabSurfaceView(
             this,
             LightingRenderer(gl, lab, lightPointPixels = LIGHT_POINT_DP * resources.displayMetrics.density),
             clock,
+            bench.readout,
             onFailureChanged = { changed -> runOnUiThread { showFailure(changed) } },
             onNoSurfaceFormat = { sizes -> runOnUiThread { showOddSurface(sizes) } }
         )
@@ -163,6 +240,7 @@ class MainActivity : Activity() {
         val ui = ModeUi.of(newMode)
         title = getString(ui.title)
         strip?.label = getString(ui.stripLabel)
+        workbench?.showMode(newMode)
         showHint()
         glView?.showMode(newMode)
         modeMenu?.let(::checkCurrentMode)
@@ -189,7 +267,14 @@ class MainActivity : Activity() {
             }
         }
         val surface = oddSurface?.let { getString(R.string.no_surface_format, it.firstOrNull().toString()) }
-        overlay.text = problem ?: listOfNotNull(getString(ui.title), getString(ui.hint), surface).joinToString("\n")
+        val bench = workbench
+        val lines = buildList {
+            add(getString(ui.title))
+            bench?.let { addAll(it.hintLines()) }
+            if (bench == null || bench.showsGestures) add(getString(ui.hint))
+            surface?.let(::add)
+        }
+        overlay.text = problem ?: lines.joinToString("\n")
     }
 
     /** Checks the current mode's item; the menu's single-choice group unchecks the others. */
@@ -214,10 +299,24 @@ class MainActivity : Activity() {
         menuInflater.inflate(R.menu.modes, menu)
         modeMenu = menu
         checkCurrentMode(menu)
+        menu.findItem(R.id.probe)?.isChecked = workbench?.probing == true
         return super.onCreateOptionsMenu(menu)
     }
 
     override fun onOptionsItemSelected(item: MenuItem): Boolean {
+        when (item.itemId) {
+            R.id.workbench -> {
+                togglePanel()
+                return true
+            }
+
+            R.id.probe -> {
+                val on = !item.isChecked
+                item.isChecked = on
+                workbench?.onProbing(on)
+                return true
+            }
+        }
         val ui = ModeUi.ofMenuId(item.itemId) ?: return super.onOptionsItemSelected(item)
         showMode(ui.mode)
         return true
@@ -226,16 +325,25 @@ class MainActivity : Activity() {
     override fun onSaveInstanceState(outState: Bundle) {
         super.onSaveInstanceState(outState)
         glView?.let { LabStateBundle.write(outState, it.latestSnapshot, clock.elapsedSeconds()) }
+        outState.putBoolean(PANEL_OPEN, panelOpen)
     }
 
     private companion object {
         const val GLES3_VERSION = 0x30000
+        const val PANEL_OPEN = "lab4.panelOpen"
+
+        /** The panel's share of the screen: its height in portrait, its width in landscape. */
+        const val PANEL_PORTRAIT_SHARE = 0.34f
+        const val PANEL_LANDSCAPE_SHARE = 0.42f
 
         /** The light point's size: 10 dp (30 px on a 3x phone), never under the assignment's 15 px. */
         const val LIGHT_POINT_DP = 10f
         const val MATCH = FrameLayout.LayoutParams.MATCH_PARENT
         const val WRAP = FrameLayout.LayoutParams.WRAP_CONTENT
         const val HINT_TEXT_SP = 14f
+
+        /** Beside the panel (landscape) the hint has half the width: a little smaller, so the panel keeps room. */
+        const val HINT_TEXT_SIDE_SP = 12f
         const val HINT_PADDING_DP = 12f
         const val HINT_TEXT_COLOR = 0xFFEEEEEE.toInt()
         const val HINT_BACKGROUND = 0x99000000.toInt()

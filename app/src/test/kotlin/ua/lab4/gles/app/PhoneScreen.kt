@@ -22,7 +22,14 @@ import ua.lab4.gles.engine.scene.Mode
  * rectangle ([glRect]) stays see-through for the engine's frame (ComposeScreensMain puts it underneath).
  * Call on the test (UI) thread of a Robolectric test with the device qualifiers already set.
  */
-class PhoneScreen(val mode: Mode, val landscape: Boolean) {
+class PhoneScreen(
+    val mode: Mode,
+    val landscape: Boolean,
+    /** Also open the workbench panel, switch the probe on and probe the point [probeWorld] projects to. */
+    val workbench: Boolean = false,
+    /** A world point to probe (the Pyramid's front face by default) when [workbench]. */
+    val probeWorld: org.joml.Vector3fc = org.joml.Vector3f(0.1f, 0.55f, 0.45f)
+) {
     lateinit var bitmap: Bitmap
         private set
     lateinit var glRect: Rect
@@ -42,6 +49,14 @@ class PhoneScreen(val mode: Mode, val landscape: Boolean) {
 
     /** The state the GL view shows, for the engine's frame: mode, scene states, Pyramid time. */
     var snapshot: ua.lab4.gles.engine.scene.LabSnapshot? = null
+        private set
+
+    /** What the engine was told the UI covers (right, bottom), pixels. */
+    var covered = ua.lab4.gles.engine.camera.CoveredEdges.NONE
+        private set
+
+    /** The probed pixel in the GL view (x, y), or null. */
+    var probePixel: Pair<Int, Int>? = null
         private set
 
     fun draw(onActivity: (MainActivity) -> Unit = {}): PhoneScreen {
@@ -66,15 +81,62 @@ class PhoneScreen(val mode: Mode, val landscape: Boolean) {
         (activity.stage.parent as View).setBackgroundColor(Color.TRANSPARENT)
         decor.requestLayout()
         shadowOf(android.os.Looper.getMainLooper()).idle()
+        if (workbench) {
+            openWorkbench(gl)
+            decor.requestLayout()
+            shadowOf(android.os.Looper.getMainLooper()).idle()
+            // The hint grew with the probe's numbers: the GL thread gets the new cover, the reading is taken again.
+            publishProbe(gl)
+            decor.requestLayout()
+            shadowOf(android.os.Looper.getMainLooper()).idle()
+        }
+        val lab = gl.engine.lab
+        gl.onGlThread {
+            lab.resize(gl.width, gl.height)
+            lab.update(PYRAMID_TIME)
+        }
+        covered = gl.onGlThread { lab.covered }
+        snapshot = gl.onGlThread { lab.snapshot() }
         glRect = boundsOf(gl)
         hintRect = boundsOf(activity.overlay)
         toolbarRect = boundsOf(activity.toolbar)
-        snapshot = gl.latestSnapshot
         bitmap = Bitmap.createBitmap(decor.width, decor.height, Bitmap.Config.ARGB_8888)
         val canvas = Canvas(bitmap)
         decor.draw(canvas)
         paintSystemBars(canvas, decor.width, decor.height, density)
         return this
+    }
+
+    /**
+     * Opens the panel, switches the probe on (through the menu, as a user would) and probes [probeWorld] where it
+     * shows at [PYRAMID_TIME]; then does what GlesRenderer does after a frame: hands the probe's numbers to the hint.
+     */
+    private fun openWorkbench(gl: LabSurfaceView) {
+        activity.togglePanel()
+        shadowOf(activity).clickMenuItem(ua.lab4.gles.R.id.probe)
+        shadowOf(android.os.Looper.getMainLooper()).idle()
+        val lab = gl.engine.lab
+        val pixel = gl.onGlThread {
+            lab.resize(gl.width, gl.height)
+            lab.update(PYRAMID_TIME)
+            val xy = FloatArray(2)
+            ua.lab4.gles.engine.input.ScreenRay().project(lab.viewProjection, org.joml.Vector3f(probeWorld), lab.width, lab.height, xy)
+            check(lab.probeAt(xy[0], xy[1])) { "nothing to probe at ${xy.toList()}" }
+            xy[0].toInt() to xy[1].toInt()
+        }
+        probePixel = pixel
+        publishProbe(gl)
+    }
+
+    private fun publishProbe(gl: LabSurfaceView) {
+        val lab = gl.engine.lab
+        val terms = ua.lab4.gles.engine.lighting.PhongTerms()
+        val shown = gl.onGlThread {
+            lab.update(PYRAMID_TIME)
+            lab.scene.probe.read(lab.scene, terms)
+        }
+        activity.workbench!!.readout.publish(shown, terms)
+        shadowOf(android.os.Looper.getMainLooper()).idle()
     }
 
     private fun paintSystemBars(canvas: Canvas, width: Int, height: Int, density: Float) {
@@ -109,7 +171,7 @@ class PhoneScreen(val mode: Mode, val landscape: Boolean) {
         dir.mkdirs()
         File(dir, "$stem.ui.png").outputStream().use { bitmap.compress(Bitmap.CompressFormat.PNG, 100, it) }
         val s = snapshot!!
-        val states = s.sceneStates.entries.joinToString(",\n    ") { (m, v) ->
+        fun arrays(map: Map<Mode, FloatArray>) = map.entries.joinToString(",\n    ") { (m, v) ->
             "\"${m.name}\": [${v.joinToString(", ")}]"
         }
         val metrics = activity.resources.displayMetrics
@@ -129,11 +191,20 @@ class PhoneScreen(val mode: Mode, val landscape: Boolean) {
             |  "hintRect": [${hintRect.left}, ${hintRect.top}, ${hintRect.width()}, ${hintRect.height()}],
             |  "toolbarRect": [${toolbarRect.left}, ${toolbarRect.top}, ${toolbarRect.width()}, ${toolbarRect.height()}],
             |  "lightPointPixels": ${10f * metrics.density},
-            |  "covered": [${coveredRight()}, ${hintRect.height()}],
+            |  "covered": [${covered.right}, ${covered.bottom}],
+            |  "workbench": $workbench,
+            |  "probePixel": ${probePixel?.let { "[${it.first}, ${it.second}]" } ?: "null"},
+            |  "probing": ${s.probing},
             |  "time": $PYRAMID_TIME,
             |  "snapshotMode": "${s.mode.name}",
             |  "sceneStates": {
-            |    $states
+            |    ${arrays(s.sceneStates)}
+            |  },
+            |  "controls": {
+            |    ${arrays(s.controls)}
+            |  },
+            |  "probes": {
+            |    ${arrays(s.probes)}
             |  }
             |}
             """.trimMargin() + "\n"

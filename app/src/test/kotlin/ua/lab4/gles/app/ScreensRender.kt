@@ -11,7 +11,7 @@ import ua.lab4.gles.engine.scene.Mode
 
 /**
  * `./lab4 screens`, step 1 of 2: draws every mode's phone screen (PhoneScreen) in portrait (1233 × 2742,
- * w411dp-h914dp xxhdpi) and landscape, English and Ukrainian, into the folder named by `-Dlab4.screens.dir`;
+ * w411dp-h914dp xxhdpi) and landscape, English and Ukrainian, and the workbench (Pyramid, panel open, a probe on its front face) into the folder named by `-Dlab4.screens.dir`;
  * ComposeScreensMain (desktop) then puts the engine's frame under each. Runs only when that property is set.
  */
 @RunWith(RobolectricTestRunner::class)
@@ -30,6 +30,9 @@ class ScreensRender {
                     val stem = "${STEMS.getValue(mode)}-${if (landscape) "landscape" else "portrait"}$suffix"
                     PhoneScreen(mode, landscape).draw().save(File(dir!!), stem, language)
                 }
+                val suffix = if (language == "en") "" else "-$language"
+                PhoneScreen(Mode.PYRAMID, landscape, workbench = true).draw()
+                    .save(File(dir!!), "workbench-${if (landscape) "landscape" else "portrait"}$suffix", language)
             }
         }
     }

@@ -44,13 +44,20 @@ fun main(args: Array<String>) {
 private fun renderFrame(spec: JsonObject): RgbaImage {
     val rect = spec.getAsJsonArray("glRect").map { it.asInt }
     val mode = Mode.valueOf(spec.get("mode").asString)
-    val states = spec.getAsJsonObject("sceneStates").entrySet().associate { (name, values) ->
+    fun arrays(key: String) = spec.getAsJsonObject(key)?.entrySet().orEmpty().associate { (name, values) ->
         Mode.valueOf(name) to values.asJsonArray.map { it.asFloat }.toFloatArray()
     }
+    val snapshot = LabSnapshot(
+        mode,
+        arrays("sceneStates"),
+        arrays("controls"),
+        arrays("probes"),
+        spec.get("probing")?.asBoolean ?: false
+    )
     return HeadlessRenderer(rect[2], rect[3], lightPointPixels = spec.get("lightPointPixels").asFloat).use { r ->
         val covered = spec.getAsJsonArray("covered").map { it.asFloat }
         r.lab.cover(covered[0], covered[1])
-        r.lab.restore(LabSnapshot(mode, states))
+        r.lab.restore(snapshot)
         r.render(mode, spec.get("time").asFloat)
     }
 }

@@ -18,7 +18,9 @@ object Framing {
     /** Part of the NDC square (per axis) the framed points may use: 0.94 leaves a 3 % margin each side. */
     const val FILL = 0.94f
 
-    private const val ROUNDS = 4
+    /** At most this share of each axis counts as covered: a sliver of view is still framed into, not lost. */
+    private const val MAX_COVERED = 0.75f
+    private const val ROUNDS = 6
     private const val STEPS = 40
     private const val MIN_DISTANCE = 0.05f
     private const val MAX_DISTANCE = 500f
@@ -48,8 +50,8 @@ object Framing {
         // The visible part of the view in NDC: x from -1 to 1 - 2·right/width, y from -1 + 2·bottom/height to 1.
         val w = width.coerceAtLeast(1).toFloat()
         val h = height.coerceAtLeast(1).toFloat()
-        val halfX = 1f - covered.right.coerceIn(0f, w / 2f) / w
-        val halfY = 1f - covered.bottom.coerceIn(0f, h / 2f) / h
+        val halfX = 1f - covered.right.coerceIn(0f, w * MAX_COVERED) / w
+        val halfY = 1f - covered.bottom.coerceIn(0f, h * MAX_COVERED) / h
         val centerX = -1f + halfX
         val centerY = 1f - halfY
         val right = Vector3f(dir).negate().cross(Y_UP).normalize()
@@ -62,11 +64,10 @@ object Framing {
             var hi = MAX_DISTANCE
             repeat(STEPS) {
                 val mid = (lo + hi) / 2f
+                // The size alone decides (the shift below centres it): a window far off the view's centre (a
+                // panel over more than half of it) is reached in the next round instead of never fitting.
                 val fits = ndcBounds(points, scratch, eye.set(dir).mul(mid).add(target), target, bounds) &&
-                    max(
-                        max(abs(bounds[0] - centerX), abs(bounds[1] - centerX)) / halfX,
-                        max(abs(bounds[2] - centerY), abs(bounds[3] - centerY)) / halfY
-                    ) <= FILL
+                    max((bounds[1] - bounds[0]) / 2f / halfX, (bounds[3] - bounds[2]) / 2f / halfY) <= FILL
                 if (fits) hi = mid else lo = mid
             }
             distance = hi

@@ -1,0 +1,44 @@
+package ua.lab4.gles.app
+
+import kotlin.math.log10
+import kotlin.math.pow
+import kotlin.math.roundToInt
+import ua.lab4.gles.engine.lighting.LightingControls
+
+/**
+ * How a workbench SeekBar (0..[STEPS]) maps to a value: linear from [min] to [max] in steps of [step], or, for p,
+ * logarithmic (each third of the bar one decade: 1, 10, 100, 1000), rounded to a whole number from 10 up.
+ * Values outside the range are clamped; non-finite ones go to [min].
+ */
+enum class SliderScale(val symbol: String, val min: Float, val max: Float, val step: Float, val logarithmic: Boolean) {
+    KA("Ka", 0f, 1f, 0.01f, false),
+    KD("Kd", 0f, 1f, 0.01f, false),
+    KS("Ks", 0f, 1f, 0.01f, false),
+    SHININESS("p", LightingControls.MIN_SHININESS, LightingControls.MAX_SHININESS, 0.1f, true),
+    KQ("kq", 0f, LightingControls.MAX_KQ, 0.01f, false),
+    INTENSITY("I", 0f, LightingControls.MAX_INTENSITY, 0.05f, false)
+    ;
+
+    /** The bar position showing [value]. */
+    fun toProgress(value: Float): Int {
+        val v = if (value.isFinite()) value.coerceIn(min, max) else min
+        val fraction = if (logarithmic) log10(v / min) / log10(max / min) else (v - min) / (max - min)
+        return (fraction * STEPS).roundToInt().coerceIn(0, STEPS)
+    }
+
+    /** The value at bar position [progress], rounded to the scale's resolution. */
+    fun toValue(progress: Int): Float {
+        val fraction = progress.coerceIn(0, STEPS).toFloat() / STEPS
+        if (!logarithmic) return (min + fraction * (max - min)).roundTo(step).coerceIn(min, max)
+        val v = min * (max / min).pow(fraction)
+        return (if (v >= WHOLE_FROM) v.roundToInt().toFloat() else v.roundTo(step)).coerceIn(min, max)
+    }
+
+    private fun Float.roundTo(s: Float) = (this / s).roundToInt() * s
+
+    companion object {
+        /** SeekBar max. */
+        const val STEPS = 600
+        private const val WHOLE_FROM = 10f
+    }
+}
