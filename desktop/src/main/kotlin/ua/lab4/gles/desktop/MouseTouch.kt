@@ -17,6 +17,7 @@ import org.lwjgl.glfw.GLFW.glfwSetScrollCallback
 import org.lwjgl.glfw.GLFW.glfwSetWindowShouldClose
 import org.lwjgl.glfw.GLFW.glfwSetWindowTitle
 import org.lwjgl.system.MemoryStack
+import ua.lab4.gles.engine.lighting.FormulaText
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
@@ -24,12 +25,16 @@ import ua.lab4.gles.engine.scene.Mode
  * The mouse as a touch screen for the preview window: left drag = one finger (a left drag that starts in the right
  * edge strip adjusts the light's height or the camera's pitch, as one finger does in the app); right drag or Shift +
  * left drag = two fingers (the same vertical gesture as on the phone); the wheel = a short two-finger vertical drag.
- * Keys 1-4 pick Diffuse, Specular, Pyramid, Nine Cubes; Esc closes. Coordinates are converted from window units
+ * Keys 1-4 pick Diffuse, Specular, Pyramid, Nine Cubes; the workbench keys are [WorkbenchKeys]'s; Esc closes.
+ * While the probe is on, a left click or drag places the vector probe instead. Coordinates are converted from window units
  * to framebuffer pixels. GLFW callbacks run on the main thread, which is the GL thread here.
  */
 class MouseTouch(private val window: Long, private val lab: LightingLab) {
     /** Called with the new framebuffer size. */
     var onResize: (Int, Int) -> Unit = { _, _ -> }
+
+    /** Called after a workbench key changed something (the window redraws anyway after every event). */
+    var onChange: () -> Unit = {}
 
     private var fingers = 0
 
@@ -56,6 +61,15 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
                     end()
                     lab.select(Mode.entries[key - GLFW_KEY_1])
                     updateTitle()
+                }
+
+                else -> {
+                    end()
+                    WorkbenchKeys.apply(lab, key)?.let { change ->
+                        println("${TITLES.getValue(lab.mode)}: $change\n${FormulaText.of(lab.scene.controls)}")
+                        onChange()
+                        updateTitle()
+                    }
                 }
             }
         }
@@ -108,7 +122,13 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
             Mode.NINE_CUBES -> "drag ←→ turn, ↑↓ fly; drag in the right edge strip (or right-drag, wheel): pitch"
             else -> "drag: move light; drag in the right edge strip (or right-drag, wheel): height"
         }
-        glfwSetWindowTitle(window, "Lab4_GLES — ${TITLES.getValue(lab.mode)} — $controls — keys 1-4: mode, Esc: quit")
+        val probe = if (lab.probing) "PROBE ON (click a surface) — " else ""
+        val formula = FormulaText.of(lab.scene.controls).lineSequence().first()
+        glfwSetWindowTitle(
+            window,
+            "Lab4_GLES — ${TITLES.getValue(lab.mode)} — $probe$formula — $controls — keys 1-4: mode, " +
+                "${WorkbenchKeys.SUMMARY}, Esc: quit"
+        )
     }
 
     private companion object {

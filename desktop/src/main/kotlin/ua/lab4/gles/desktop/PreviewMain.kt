@@ -30,12 +30,14 @@ import org.lwjgl.glfw.GLFWErrorCallback
 import org.lwjgl.opengles.GLES
 import org.lwjgl.system.MemoryStack
 import ua.lab4.gles.engine.gl.CheckedGl
+import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
 
 /**
  * `./lab4 preview`: the app's renderer in a desktop window (GLFW, OpenGL ES 3.2 through EGL). The mouse plays the
- * touch screen ([MouseTouch]); keys 1-4 pick the mode; Esc quits. Like the app, it redraws continuously only in
+ * touch screen ([MouseTouch]); keys 1-4 pick the mode, the workbench keys ([WorkbenchKeys]) change the lighting
+ * and the probe (its numbers are printed when it is placed and when they change; the turning Pyramid's only once); Esc quits. Like the app, it redraws continuously only in
  * Pyramid mode and otherwise after input. Main thread only (it is this program's GL thread).
  */
 fun main() {
@@ -82,8 +84,16 @@ fun main() {
     input.onResize = { w, h -> renderer.onSurfaceChanged(w, h) }
     input.install()
 
+    val printed = PhongTerms()
+    var printedShown = false
     while (!glfwWindowShouldClose(window)) {
         renderer.drawFrame(clock.elapsedSeconds())
+        val moved = printed.color != renderer.probeTerms.color && !renderer.lab.scene.animates
+        if (renderer.probeShown && (!printedShown || moved)) {
+            println("probe: ${probeSummary(renderer.probeTerms)}")
+            printed.set(renderer.probeTerms)
+        }
+        printedShown = renderer.probeShown
         glfwSwapBuffers(window)
         if (renderer.lab.scene.animates) glfwPollEvents() else glfwWaitEventsTimeout(IDLE_WAIT_SECONDS)
     }

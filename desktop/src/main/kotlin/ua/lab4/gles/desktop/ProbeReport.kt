@@ -52,10 +52,18 @@ class ProbeReport(val x: Int, val y: Int, private val hit: Boolean) {
     /** One line for the console. */
     fun summary(): String {
         val t = terms ?: return "no surface"
-        fun f(x: Double) = "%.3f".format(Locale.ROOT, x)
-        return "cosθ ${f(t.cosTheta)}, cosα ${f(t.cosAlpha)}, D ${f(t.distance)}, F ${f(t.attenuation)}, " +
-            "colour ${vec(t.color).joinToString(",") { f(it) }}, rendered ${rendered?.joinToString(",") { f(it) }}"
+        return probeSummary(t) + ", rendered ${rendered?.joinToString(",") { "%.3f".format(Locale.ROOT, it) }}"
     }
 
     private fun vec(v: Vector3dc) = listOf(v.x(), v.y(), v.z())
 }
+
+/** The probe's main numbers on one line (shots and the preview's console). */
+fun probeSummary(t: PhongTerms): String {
+    fun f(x: Double) = "%.3f".format(Locale.ROOT, x)
+    return "θ ${"%.1f".format(Locale.ROOT, t.thetaDegrees)}°, α ${"%.1f".format(Locale.ROOT, t.alphaDegrees)}°, " +
+        "cosθ ${f(t.cosTheta)}, cosᵖα ${f(t.cosAlphaPowP)}, D ${f(t.distance)}, F ${f(t.attenuation)}, " +
+        "ambient ${rgb(t.ambient)} + diffuse ${rgb(t.diffuse)} + specular ${rgb(t.specular)} = ${rgb(t.color)}"
+}
+
+private fun rgb(v: Vector3dc) = "(" + listOf(v.x(), v.y(), v.z()).joinToString(",") { "%.3f".format(Locale.ROOT, it) } + ")"

@@ -1,0 +1,106 @@
+package ua.lab4.gles.desktop
+
+import org.lwjgl.glfw.GLFW.GLFW_KEY_5
+import org.lwjgl.glfw.GLFW.GLFW_KEY_9
+import org.lwjgl.glfw.GLFW.GLFW_KEY_A
+import org.lwjgl.glfw.GLFW.GLFW_KEY_BACKSPACE
+import org.lwjgl.glfw.GLFW.GLFW_KEY_C
+import org.lwjgl.glfw.GLFW.GLFW_KEY_D
+import org.lwjgl.glfw.GLFW.GLFW_KEY_E
+import org.lwjgl.glfw.GLFW.GLFW_KEY_F
+import org.lwjgl.glfw.GLFW.GLFW_KEY_G
+import org.lwjgl.glfw.GLFW.GLFW_KEY_H
+import org.lwjgl.glfw.GLFW.GLFW_KEY_K
+import org.lwjgl.glfw.GLFW.GLFW_KEY_L
+import org.lwjgl.glfw.GLFW.GLFW_KEY_P
+import org.lwjgl.glfw.GLFW.GLFW_KEY_Q
+import org.lwjgl.glfw.GLFW.GLFW_KEY_R
+import org.lwjgl.glfw.GLFW.GLFW_KEY_S
+import org.lwjgl.glfw.GLFW.GLFW_KEY_T
+import org.lwjgl.glfw.GLFW.GLFW_KEY_V
+import org.lwjgl.glfw.GLFW.GLFW_KEY_W
+import org.lwjgl.glfw.GLFW.GLFW_KEY_X
+import org.lwjgl.glfw.GLFW.GLFW_KEY_Y
+import org.lwjgl.glfw.GLFW.GLFW_KEY_Z
+import ua.lab4.gles.engine.lighting.ColorSwatch
+import ua.lab4.gles.engine.lighting.LightingControls
+import ua.lab4.gles.engine.lighting.LightingPreset
+import ua.lab4.gles.engine.scene.LightingLab
+
+/**
+ * The preview's workbench keys (GLFW key codes), applied to the current scene of a [LightingLab]:
+ * 5-9 the presets (diffuse only, diffuse + ambient, all three, the mode's own = reset, cyan light on yellow);
+ * Q/A Ka up/down, W/S Kd, E/D Ks (0.05 steps), R/F p (×/÷ 1.25), T/G kq (0.05), Y/H I (0.1);
+ * Z, X, C, V switch ambient, diffuse, specular, F(D); L and K cycle the light's and the surface's colour;
+ * P the probe switch (a click or drag then probes), Backspace clears the probe. Values stop at their ranges.
+ */
+object WorkbenchKeys {
+    /** The keys, for the window title and `--help`. */
+    const val SUMMARY = "5-9 presets, Q/A W/S E/D Ka Kd Ks, R/F p, T/G kq, Y/H I, Z X C V terms, " +
+        "L/K colours, P probe, Backspace clear"
+
+    /** Applies [key]; returns what changed (one line), or null when the key is not a workbench key. */
+    fun apply(lab: LightingLab, key: Int): String? {
+        val c = lab.scene.controls
+        return when (key) {
+            in GLFW_KEY_5..GLFW_KEY_9 -> {
+                val preset = LightingPreset.entries[key - GLFW_KEY_5]
+                lab.applyPreset(preset)
+                "preset ${preset.cliName}"
+            }
+
+            GLFW_KEY_P -> {
+                lab.probing = !lab.probing
+                if (lab.probing) "probe on: click a surface" else "probe off: drags move the light again"
+            }
+
+            GLFW_KEY_BACKSPACE -> if (lab.clearProbe()) "probe cleared" else "no probe"
+
+            else -> edit(c, key)?.let { next ->
+                lab.setControls(next)
+                "set"
+            }
+        }
+    }
+
+    @Suppress("CyclomaticComplexMethod")
+    private fun edit(c: LightingControls, key: Int): LightingControls? = when (key) {
+        GLFW_KEY_Q -> c.copy(ka = step(c.ka, K_STEP, 1f))
+        GLFW_KEY_A -> c.copy(ka = step(c.ka, -K_STEP, 1f))
+        GLFW_KEY_W -> c.copy(kd = step(c.kd, K_STEP, 1f))
+        GLFW_KEY_S -> c.copy(kd = step(c.kd, -K_STEP, 1f))
+        GLFW_KEY_E -> c.copy(ks = step(c.ks, K_STEP, 1f))
+        GLFW_KEY_D -> c.copy(ks = step(c.ks, -K_STEP, 1f))
+        GLFW_KEY_R -> c.copy(shininess = (c.shininess * P_FACTOR).coerceIn(P_MIN, P_MAX))
+        GLFW_KEY_F -> c.copy(shininess = (c.shininess / P_FACTOR).coerceIn(P_MIN, P_MAX))
+        GLFW_KEY_T -> c.copy(kq = step(c.kq, K_STEP, LightingControls.MAX_KQ))
+        GLFW_KEY_G -> c.copy(kq = step(c.kq, -K_STEP, LightingControls.MAX_KQ))
+        GLFW_KEY_Y -> c.copy(intensity = step(c.intensity, I_STEP, LightingControls.MAX_INTENSITY))
+        GLFW_KEY_H -> c.copy(intensity = step(c.intensity, -I_STEP, LightingControls.MAX_INTENSITY))
+        GLFW_KEY_Z -> c.copy(ambientOn = !c.ambientOn)
+        GLFW_KEY_X -> c.copy(diffuseOn = !c.diffuseOn)
+        GLFW_KEY_C -> c.copy(specularOn = !c.specularOn)
+        GLFW_KEY_V -> c.copy(attenuationOn = !c.attenuationOn)
+        GLFW_KEY_L -> c.copy(lightColor = next(ColorSwatch.of(c.lightColor)).rgb)
+        GLFW_KEY_K -> c.copy(surfaceColor = nextOrOwn(ColorSwatch.of(c.surfaceColor), c.surfaceColor == null))
+        else -> null
+    }
+
+    private fun step(v: Float, by: Float, max: Float) = (Math.round((v + by) * 100f) / 100f).coerceIn(0f, max)
+
+    private fun next(s: ColorSwatch?): ColorSwatch =
+        ColorSwatch.entries[((s?.ordinal ?: -1) + 1) % ColorSwatch.entries.size]
+
+    /** Own colours, then each swatch, then own again. */
+    private fun nextOrOwn(s: ColorSwatch?, own: Boolean) = when {
+        own -> ColorSwatch.entries.first().rgb
+        s == ColorSwatch.entries.last() -> null
+        else -> next(s).rgb
+    }
+
+    private const val K_STEP = 0.05f
+    private const val I_STEP = 0.1f
+    private const val P_FACTOR = 1.25f
+    private const val P_MIN = LightingControls.MIN_SHININESS
+    private const val P_MAX = LightingControls.MAX_SHININESS
+}
