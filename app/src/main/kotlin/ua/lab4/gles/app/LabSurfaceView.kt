@@ -59,7 +59,10 @@ class LabSurfaceView(
     }
 
     /** Sets [mode]'s workbench controls on the GL thread and redraws. */
-    fun setControls(mode: Mode, controls: LightingControls) = onGl { engine.lab.scenes.getValue(mode).controls = controls }
+    fun setControls(mode: Mode, controls: LightingControls) = onGl {
+        engine.lab.scenes.getValue(mode).controls =
+            controls
+    }
 
     /** Turns the probe switch on or off on the GL thread (a one-pointer drag then probes instead of moving things). */
     fun setProbing(on: Boolean) = onGl { engine.lab.probing = on }

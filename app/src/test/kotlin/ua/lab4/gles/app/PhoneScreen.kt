@@ -120,7 +120,13 @@ class PhoneScreen(
             lab.resize(gl.width, gl.height)
             lab.update(PYRAMID_TIME)
             val xy = FloatArray(2)
-            ua.lab4.gles.engine.input.ScreenRay().project(lab.viewProjection, org.joml.Vector3f(probeWorld), lab.width, lab.height, xy)
+            ua.lab4.gles.engine.input.ScreenRay().project(
+                lab.viewProjection,
+                org.joml.Vector3f(probeWorld),
+                lab.width,
+                lab.height,
+                xy
+            )
             check(lab.probeAt(xy[0], xy[1])) { "nothing to probe at ${xy.toList()}" }
             xy[0].toInt() to xy[1].toInt()
         }

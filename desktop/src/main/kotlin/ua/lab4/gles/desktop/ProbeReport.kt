@@ -66,4 +66,5 @@ fun probeSummary(t: PhongTerms): String {
         "ambient ${rgb(t.ambient)} + diffuse ${rgb(t.diffuse)} + specular ${rgb(t.specular)} = ${rgb(t.color)}"
 }
 
-private fun rgb(v: Vector3dc) = "(" + listOf(v.x(), v.y(), v.z()).joinToString(",") { "%.3f".format(Locale.ROOT, it) } + ")"
+private fun rgb(v: Vector3dc) =
+    "(" + listOf(v.x(), v.y(), v.z()).joinToString(",") { "%.3f".format(Locale.ROOT, it) } + ")"

@@ -18,7 +18,7 @@ object FormulaText {
         }
         val sum = if (terms.isEmpty()) "0" else terms.joinToString(" + ")
         val dims = c.attenuationOn && c.kq > 0f
-        val first = if (dims) "Cres = F(D)·(${sum})" else "Cres = $sum"
+        val first = if (dims) "Cres = F(D)·($sum)" else "Cres = $sum"
         val second = buildList {
             if (dims) add("F(D) = 1/(1 + ${n(c.kq)}·D²)")
             add("C = ${n1(c.intensity)}·${rgb(c.lightColor)}")
@@ -38,7 +38,13 @@ object FormulaText {
     private fun n(x: Float) = "%.2f".format(Locale.ROOT, x)
     private fun n1(x: Float) = "%.1f".format(Locale.ROOT, x)
     private fun rgb(v: Vector3fc) = "(${g(v.x())}, ${g(v.y())}, ${g(v.z())})"
-    private fun g(x: Float) = if (x == Math.round(x).toFloat()) Math.round(x).toString() else "%.2f".format(Locale.ROOT, x)
+    private fun g(x: Float) = if (x ==
+        Math.round(x).toFloat()
+    ) {
+        Math.round(x).toString()
+    } else {
+        "%.2f".format(Locale.ROOT, x)
+    }
 
     private const val SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹"
     private const val WHOLE_EPSILON = 0.05f

@@ -146,7 +146,7 @@ class LightingRenderer(
     /** The probed world point [p] in window pixels (origin bottom-left, as gl_FragCoord) into [probeWindow]. */
     private fun projectProbe(p: org.joml.Vector3fc) {
         lab.viewProjection.transform(probeClip.set(p, 1f))
-        val w = probeClip.w.takeIf { it > 0f } ?: Float.NaN
+        val w = if (probeClip.w > 0f) probeClip.w else Float.NaN // behind the eye: no hole (no boxing takeIf)
         probeWindow[0] = (probeClip.x / w + 1f) * 0.5f * lab.width
         probeWindow[1] = (probeClip.y / w + 1f) * 0.5f * lab.height
     }

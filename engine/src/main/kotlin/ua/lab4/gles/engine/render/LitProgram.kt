@@ -13,8 +13,8 @@ import ua.lab4.gles.engine.lighting.LightingVariant
 /**
  * lit.vert ([vertexShader], compiled once per context and shared by every variant) + phong.frag for one
  * [LightingVariant], with every uniform location cached at link time. Per frame it sends only what changed since
- * this program last drew ([UniformCache]: camera, light, coefficients, model matrices), and per object the surface
- * colour before each draw, as the assignment does. No allocation per draw. GL thread only.
+ * this program last drew ([UniformCache]: camera, light, coefficients, and per object its model matrix and surface
+ * colour, the assignment's vColor uniform). No allocation per draw. GL thread only.
  */
 class LitProgram(
     private val gl: Gl,
@@ -69,10 +69,10 @@ class LitProgram(
         if (variant.attenuated) uniforms.scalar(attenuation, lighting.attenuation, ATTENUATION)
     }
 
-    /** Sets one object's model matrix (and its normal matrix) if it changed, and its colour. */
+    /** Sets one object's model matrix (and its normal matrix) and its colour, each only if it changed. */
     fun setObject(modelMatrix: Matrix4fc, surfaceColor: Vector3fc) {
         uniforms.model(model, normalMatrix, modelMatrix, MODEL)
-        gl.glUniform3f(color, surfaceColor.x(), surfaceColor.y(), surfaceColor.z())
+        uniforms.vector3(color, surfaceColor, SURFACE_COLOR)
     }
 
     override fun close() = program.close()
@@ -86,6 +86,7 @@ class LitProgram(
         const val LIGHT_COLOR = 1
         const val AMBIENT_COLOR = 2
         const val EYE = 3
+        const val SURFACE_COLOR = 4
         const val KA = 0
         const val KD = 1
         const val KS = 2

@@ -133,8 +133,10 @@ class LightingRendererTest {
             val calls = gl.calls.values.sumOf { it[0] }
             println("steady frame of $mode: $calls GL calls, ${gl.count("glDrawArrays")} draws")
             assertTrue(calls <= limits.getValue(mode), "$mode: $calls GL calls in a steady frame > ${limits[mode]}")
-            val objects = renderer.lab.scene.objects.size
-            assertEquals(objects, gl.count("glUniform3f"), "$mode: a colour before each draw, nothing else vec3")
+            // A colour goes out only where it differs from the one drawn before (the last object's, a frame ago).
+            val colors = renderer.lab.scene.objects.map { it.color }
+            val changes = colors.indices.count { colors[it] != colors[(it + colors.size - 1) % colors.size] }
+            assertEquals(changes, gl.count("glUniform3f"), "$mode: colours only when they change, nothing else vec3")
         }
     }
 
