@@ -9,17 +9,18 @@ import ua.lab4.gles.engine.scene.PyramidScene
 /**
  * Builds the [CpuReference] of [lab]'s current scene at [timeSeconds]. Model matrices are made here, not taken
  * from the scene: identity for every static object, a turn of speed·t about y for the pyramid — so the test also
- * checks that the pyramid is turned by speed·t. [lighting] defaults to the scene's.
+ * checks that the pyramid is turned by speed·t. [lighting] defaults to the scene's; colours are what the scene draws
+ * (the workbench's surface colour, if set).
  */
 fun cpuReference(lab: LightingLab, timeSeconds: Float, lighting: Lighting = lab.scene.lighting): CpuReference {
     val scene = lab.scene
-    val items = scene.objects.map { obj ->
+    val items = scene.objects.mapIndexed { index, obj ->
         val model = if (scene is PyramidScene && obj === scene.pyramid) {
             Matrix4f().rotationY((PyramidScene.SPEED_RADIANS_PER_SECOND * timeSeconds).toFloat())
         } else {
             Matrix4f()
         }
-        CpuReference.Item(obj.vertices, model, obj.color)
+        CpuReference.Item(obj.vertices, model, scene.surfaceColorOf(index))
     }
     return CpuReference(lab.width, lab.height, lab.view, lab.projection, scene.camera.eye, scene.light, lighting)
         .render(items)

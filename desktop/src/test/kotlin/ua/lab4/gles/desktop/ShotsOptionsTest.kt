@@ -41,4 +41,54 @@ class ShotsOptionsTest {
             assertTrue(e.message!!.isNotBlank())
         }
     }
+
+    @Test
+    fun `workbench options are read and applied over the mode's own values`() {
+        val o = ShotsOptions.parse(
+            arrayOf(
+                "--mode", "pyramid", "--preset", "all-three", "--ks", "0.6", "--shininess", "12", "--kq", "0",
+                "--intensity", "1.5", "--light-color", "0,1,1", "--surface-color", "1, 1, 0", "--probe", "10,20"
+            )
+        )
+        assertEquals(ua.lab4.gles.engine.scene.Mode.PYRAMID, o.mode)
+        assertEquals(10 to 20, o.probe)
+        val defaults = ua.lab4.gles.engine.lighting.LightingControls.of(ua.lab4.gles.engine.lighting.Lighting.PYRAMID)
+        val c = o.controls(defaults)
+        assertEquals(listOf(0.5f, 0.3f, 0.6f), listOf(c.ka, c.kd, c.ks), "the preset, then --ks")
+        assertEquals(12f, c.shininess)
+        assertEquals(false, c.attenuationOn, "--kq 0 is no F(D)")
+        val l = c.toLighting()
+        assertEquals(org.joml.Vector3f(0f, 1.5f, 1.5f), l.lightColor)
+        assertEquals(org.joml.Vector3f(1f, 1f, 0f), c.surfaceColor)
+        assertEquals(defaults, ShotsOptions.parse(emptyArray()).controls(defaults))
+        val diffuse = ua.lab4.gles.engine.lighting.LightingControls.of(ua.lab4.gles.engine.lighting.Lighting.DIFFUSE)
+        assertEquals(
+            true,
+            ShotsOptions.parse(arrayOf("--ks", "0.5")).controls(diffuse).specularOn,
+            "--ks switches it on"
+        )
+    }
+
+    @Test
+    fun `a workbench value out of range is one clear line`() {
+        for (args in listOf(
+            arrayOf("--ka", "1.5"),
+            arrayOf("--kd", "-0.1"),
+            arrayOf("--ks", "x"),
+            arrayOf("--shininess", "0.5"),
+            arrayOf("--shininess", "1001"),
+            arrayOf("--kq", "3"),
+            arrayOf("--intensity", "NaN"),
+            arrayOf("--light-color", "1,2,0"),
+            arrayOf("--surface-color", "1,1"),
+            arrayOf("--mode", "cube"),
+            arrayOf("--preset", "nope"),
+            arrayOf("--probe", "-1,4"),
+            arrayOf("--size", "100x100", "--probe", "100,5")
+        )) {
+            val e = assertThrows<IllegalArgumentException>(args.joinToString(" ")) { ShotsOptions.parse(args) }
+            assertEquals(1, e.message!!.lines().size, "one line: ${e.message}")
+            assertTrue(e.message!!.startsWith("--"), e.message)
+        }
+    }
 }
