@@ -5,10 +5,8 @@
     <string name="mode_specular">Specular lighting</string>
     <string name="mode_pyramid">Pyramid</string>
     <string name="mode_nine_cubes">Nine Cubes</string>
-    <string name="hint_diffuse">Ambient + diffuse, dimmed with the square of the distance.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
-    <string name="hint_specular">Ambient + specular, no dimming.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
-    <string name="hint_pyramid">Ambient + diffuse + specular, dimmed by distance.\nDrag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
-    <string name="hint_nine_cubes">Light at the camera: near cubes bright, far ones dark.\nDrag left/right: turn. Drag up/down: fly forward/back. Drag up/down in the right edge strip (or with two fingers): pitch.</string>
+    <string name="hint_light">Drag: move the light. Drag up/down in the right edge strip (or with two fingers): raise or lower it.</string>
+    <string name="hint_nine_cubes">Drag left/right: turn. Drag up/down: fly forward/back. Drag up/down in the right edge strip (or with two fingers): pitch.</string>
     <string name="strip_height">height</string>
     <string name="strip_pitch">pitch</string>
     <string name="no_gles3">This device does not support OpenGL ES 3, which Lab4_GLES needs to draw its scenes.</string>
@@ -40,5 +38,6 @@
     <string name="swatch_green">green</string>
     <string name="swatch_blue">blue</string>
     <string name="hint_probing">Probe on: touch a surface to probe it, drag to move along it. Switch it off to move the light again.</string>
-    <string name="probe_reading">Probe: θ %1$s°, α %2$s°, cos θ %3$s, cosᵖ α %4$s, D %5$s, F(D) %6$s\nambient %7$s + diffuse %8$s + specular %9$s = %10$s\nN white, L yellow (to the light), R pink (mirrored), V cyan (to the eye)</string>
+    <string name="probe_reading">Probe: θ %1$s°, α %2$s°, cosθ %3$s, cosᵖα %4$s, D %5$s, F(D) %6$s\nambient %7$s + diffuse %8$s + specular %9$s = %10$s</string>
+    <string name="probe_legend">Arrows: N white, L yellow (to the light), R pink (mirrored), V cyan (to the eye, seen end-on)</string>
 </resources>

@@ -136,7 +136,7 @@ class MainActivity : Activity() {
         (overlay.parent as? android.view.ViewGroup)?.removeView(overlay)
         val column = side
         val inColumn = column != null && open
-        overlay.setTextSize(TypedValue.COMPLEX_UNIT_SP, if (inColumn) HINT_TEXT_SIDE_SP else HINT_TEXT_SP)
+        overlay.setTextSize(TypedValue.COMPLEX_UNIT_SP, if (open) HINT_TEXT_PANEL_SP else HINT_TEXT_SP)
         if (column != null && inColumn) {
             column.addView(overlay, 0, LinearLayout.LayoutParams(MATCH, WRAP))
         } else {
@@ -165,7 +165,10 @@ class MainActivity : Activity() {
     }
 
     /** Opens or closes the workbench panel. */
-    fun togglePanel() = showPanel(!panelOpen)
+    fun togglePanel() {
+        showPanel(!panelOpen)
+        showHint()
+    }
 
     /** Toolbar over the stage; the window's insets become padding, so nothing sits under a system bar. */
     private fun setupScreen() {
@@ -269,12 +272,25 @@ class MainActivity : Activity() {
         val surface = oddSurface?.let { getString(R.string.no_surface_format, it.firstOrNull().toString()) }
         val bench = workbench
         val lines = buildList {
-            add(getString(ui.title))
-            bench?.let { addAll(it.hintLines()) }
+            // The toolbar shows the mode's name; in landscape (wide lines) the formula's two parts share one line.
+            bench?.let { b ->
+                addAll(
+                    b.hintLines().map {
+                        if (landscape &&
+                            !panelOpen
+                        ) {
+                            it.replace("\n", "; ")
+                        } else {
+                            it
+                        }
+                    }
+                )
+            }
             if (bench == null || bench.showsGestures) add(getString(ui.hint))
             surface?.let(::add)
         }
         overlay.text = problem ?: lines.joinToString("\n")
+        modeMenu?.findItem(R.id.probe)?.isChecked = bench?.probing == true
     }
 
     /** Checks the current mode's item; the menu's single-choice group unchecks the others. */
@@ -311,9 +327,7 @@ class MainActivity : Activity() {
             }
 
             R.id.probe -> {
-                val on = !item.isChecked
-                item.isChecked = on
-                workbench?.onProbing(on)
+                workbench?.let { it.onProbing(!it.probing) } // the panel's switch and this item follow (showHint)
                 return true
             }
         }
@@ -333,7 +347,7 @@ class MainActivity : Activity() {
         const val PANEL_OPEN = "lab4.panelOpen"
 
         /** The panel's share of the screen: its height in portrait, its width in landscape. */
-        const val PANEL_PORTRAIT_SHARE = 0.34f
+        const val PANEL_PORTRAIT_SHARE = 0.3f
         const val PANEL_LANDSCAPE_SHARE = 0.42f
 
         /** The light point's size: 10 dp (30 px on a 3x phone), never under the assignment's 15 px. */
@@ -342,8 +356,8 @@ class MainActivity : Activity() {
         const val WRAP = FrameLayout.LayoutParams.WRAP_CONTENT
         const val HINT_TEXT_SP = 14f
 
-        /** Beside the panel (landscape) the hint has half the width: a little smaller, so the panel keeps room. */
-        const val HINT_TEXT_SIDE_SP = 12f
+        /** With the panel open the hint is a little smaller, so the panel and the scene keep their room. */
+        const val HINT_TEXT_PANEL_SP = 12f
         const val HINT_PADDING_DP = 12f
         const val HINT_TEXT_COLOR = 0xFFEEEEEE.toInt()
         const val HINT_BACKGROUND = 0x99000000.toInt()

@@ -5,9 +5,9 @@ import ua.lab4.gles.engine.scene.Mode
 
 /** The menu item, title, gesture hint and edge-strip label of each [Mode] (strings in values/ and values-uk/). */
 enum class ModeUi(val mode: Mode, val menuId: Int, val title: Int, val hint: Int, val stripLabel: Int) {
-    DIFFUSE(Mode.DIFFUSE, R.id.mode_diffuse, R.string.mode_diffuse, R.string.hint_diffuse, R.string.strip_height),
-    SPECULAR(Mode.SPECULAR, R.id.mode_specular, R.string.mode_specular, R.string.hint_specular, R.string.strip_height),
-    PYRAMID(Mode.PYRAMID, R.id.mode_pyramid, R.string.mode_pyramid, R.string.hint_pyramid, R.string.strip_height),
+    DIFFUSE(Mode.DIFFUSE, R.id.mode_diffuse, R.string.mode_diffuse, R.string.hint_light, R.string.strip_height),
+    SPECULAR(Mode.SPECULAR, R.id.mode_specular, R.string.mode_specular, R.string.hint_light, R.string.strip_height),
+    PYRAMID(Mode.PYRAMID, R.id.mode_pyramid, R.string.mode_pyramid, R.string.hint_light, R.string.strip_height),
     NINE_CUBES(
         Mode.NINE_CUBES,
         R.id.mode_nine_cubes,

@@ -7,6 +7,7 @@ object PanelStyle {
     const val TEXT = 0xFFEEEEEE.toInt()
     const val BACKGROUND = 0xE0101018.toInt()
     const val TEXT_SP = 14f
+    const val LEGEND_SP = 12f
 
     /** Touch targets are at least 48 dp tall (Android's accessibility guideline). */
     const val ROW_DP = 48f

@@ -14,7 +14,8 @@ import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
 
 /**
- * The lighting workbench (platform widgets only): the probe switch, Clear probe and Reset; the presets; sliders for
+ * The lighting workbench (platform widgets only): the probe switch, Clear probe and Reset, the arrows' legend; the
+ * presets; sliders for
  * Ka, Kd, Ks, p (logarithmic), kq and I; a switch per term and for F(D); light and surface colour swatches. It shows
  * one mode's [LightingControls] ([show]) and reports what the user changes to [listener]; it never changes the engine
  * itself. Scrolls when the screen is short. UI thread only.
@@ -85,6 +86,13 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
             orientation = LinearLayout.VERTICAL
             setPadding(pad, pad / 2, pad, pad)
             addView(row(probeSwitch, clearProbe, reset))
+            addView(
+                android.widget.TextView(context).apply {
+                    setText(R.string.probe_legend)
+                    setTextColor(PanelStyle.TEXT)
+                    setTextSize(android.util.TypedValue.COMPLEX_UNIT_SP, PanelStyle.LEGEND_SP)
+                }
+            )
             addView(row(*presetButtons.values.toTypedArray()))
             sliders.values.forEach { addView(it) }
             addView(row(ambient, diffuse, specular, attenuation))

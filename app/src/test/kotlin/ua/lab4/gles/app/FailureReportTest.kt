@@ -73,8 +73,9 @@ class FailureReportTest {
             shadowOf(activity).clickMenuItem(ua.lab4.gles.R.id.mode_pyramid)
             assertTrue("it stays in every mode", activity.overlay.text.startsWith("The shaders could not be built"))
             activity.showFailure(null)
-            assertTrue(activity.overlay.text.toString().startsWith("Pyramid\n"))
-            assertTrue(normal.startsWith("Diffuse lighting\n"))
+            val back = activity.overlay.text.toString()
+            assertTrue(back, back.startsWith("Cres = F(D)·(0.30·Ca·Cp + 0.40·cosθ·C·Cp + 0.30·cos²⁰⁰α·C)"))
+            assertTrue(normal, normal.startsWith("Cres = F(D)·(0.30·Ca·Cp + 0.70·cosθ·C·Cp)"))
         }
     }
 

@@ -12,6 +12,7 @@ import org.robolectric.RobolectricTestRunner
 import org.robolectric.Shadows.shadowOf
 import org.robolectric.annotation.Config
 import ua.lab4.gles.R
+import ua.lab4.gles.engine.lighting.FormulaText
 import ua.lab4.gles.engine.scene.Mode
 
 @RunWith(RobolectricTestRunner::class)
@@ -25,9 +26,12 @@ class MenuTest {
     }
 
     @Test
-    fun `four modes in the assignment's order, in English`() {
+    fun `the workbench, the probe, then four modes in the assignment's order, in English`() {
         started().use { c ->
-            assertEquals(listOf("Diffuse lighting", "Specular lighting", "Pyramid", "Nine Cubes"), titles(c.get()))
+            assertEquals(
+                listOf("Workbench", "Probe", "Diffuse lighting", "Specular lighting", "Pyramid", "Nine Cubes"),
+                titles(c.get())
+            )
         }
     }
 
@@ -36,10 +40,12 @@ class MenuTest {
     fun `four modes in Ukrainian, and the overlay too`() {
         started().use { c ->
             assertEquals(
-                listOf("Дифузне освітлення", "Дзеркальне освітлення", "Піраміда", "Девʼять кубів"),
+                listOf("Параметри", "Зонд", "Дифузне освітлення", "Дзеркальне освітлення", "Піраміда", "Девʼять кубів"),
                 titles(c.get())
             )
-            assertTrue(c.get().overlay.text.toString().startsWith("Дифузне освітлення\nФонова + дифузна"))
+            val hint = c.get().overlay.text.toString()
+            assertTrue(hint, hint.startsWith("Cres = F(D)·(0.30·Ca·Cp + 0.70·cosθ·C·Cp)"))
+            assertTrue(hint, hint.contains("Рух пальцем: перемістити світло"))
         }
     }
 
@@ -66,7 +72,8 @@ class MenuTest {
                 }
                 assertEquals("render mode of ${ui.mode}", expected, view.renderMode)
                 assertEquals(
-                    activity.getString(ui.title) + "\n" + activity.getString(ui.hint),
+                    FormulaText.of(view.engine.lab.scenes.getValue(ui.mode).defaultControls) + "\n" +
+                        activity.getString(ui.hint),
                     activity.overlay.text.toString()
                 )
                 assertEquals(activity.getString(ui.title), activity.title.toString())

@@ -45,7 +45,10 @@ class ScreenLayoutTest {
         if (s.landscape) {
             assertTrue("$name: hint under the side bar", s.hintRect.right <= s.bitmap.width - s.navigationBar)
         }
-        assertTrue("$name: the hint leaves most of the scene visible", s.hintRect.height() < s.glRect.height() * 0.4)
+        assertTrue(
+            "$name: the hint (${s.hintRect.height()} px, ${layout.lineCount} lines) leaves most of the scene visible",
+            s.hintRect.height() < s.glRect.height() * 0.4
+        )
         // In the render, the hint's row just above its bottom edge is the hint's translucent dark, not a bar.
         val px = s.bitmap.getPixel(s.hintRect.centerX(), s.hintRect.bottom - 2)
         assertEquals("$name: the hint's own background at its bottom", 0x99, Color.alpha(px))
@@ -67,7 +70,7 @@ class ScreenLayoutTest {
         if (s.mode == Mode.NINE_CUBES) return@each // its light is the camera: not drawn
         val lab = LightingLab().apply {
             resize(s.glRect.width(), s.glRect.height())
-            cover(s.coveredRight(), s.hintRect.height().toFloat())
+            cover(s.covered.right, s.covered.bottom)
             restore(s.snapshot!!.copy(mode = s.mode))
         }
         val p = FloatArray(2)
@@ -79,5 +82,59 @@ class ScreenLayoutTest {
         assertTrue("$name: not under the edge strip", p[0] < lab.width - EdgeStrip.width(lab.width, lab.height))
         assertTrue("$name: not under the hint", y < s.hintRect.top)
         assertEquals("$name: the UI is see-through there", 0, Color.alpha(s.bitmap.getPixel(x, y)))
+    }
+
+    @Test
+    fun `the open workbench leaves the light, the probed point and most of the scene visible`() {
+        for (landscape in listOf(false, true)) {
+            val size = if (landscape) "w914dp-h411dp-land" else "w411dp-h914dp-port"
+            RuntimeEnvironment.setQualifiers("uk-$size-xxhdpi")
+            RuntimeEnvironment.setFontScale(1.3f)
+            val s = PhoneScreen(Mode.PYRAMID, landscape, workbench = true).draw()
+            val name = "workbench ${if (landscape) "landscape" else "portrait"}"
+            val panel = s.activity.workbench!!.panel
+            val panelRect = PhoneScreen.boundsOf(panel)
+            val screenBottom = s.bitmap.height - if (landscape) 0 else s.navigationBar
+            val screenRight = s.bitmap.width - if (landscape) s.navigationBar else 0
+            assertTrue("$name: panel $panelRect above the navigation bar", panelRect.bottom <= screenBottom)
+            assertTrue("$name: panel $panelRect left of the side bar", panelRect.right <= screenRight)
+            val stripLeft = s.glRect.right - EdgeStrip.width(s.glRect.width(), s.glRect.height())
+            assertTrue("$name: the edge strip stays free", !landscape || panelRect.right <= stripLeft + 1)
+            // Of the GL view beside the edge strip, the panel and the hint leave at least 45 % to the scene.
+            val strip = EdgeStrip.width(s.glRect.width(), s.glRect.height())
+            val share = (s.glRect.width() - s.covered.right) / (s.glRect.width() - strip) *
+                (s.glRect.height() - s.covered.bottom) / s.glRect.height()
+            assertTrue(
+                "$name: ${"%.2f".format(share)} of the scene visible (GL ${s.glRect}, covered ${s.covered}, " +
+                    "hint ${s.hintRect.height()} px, panel ${panelRect.height()} px)",
+                share >= 0.45f
+            )
+            val lab = LightingLab().apply {
+                resize(s.glRect.width(), s.glRect.height())
+                cover(s.covered.right, s.covered.bottom)
+                restore(s.snapshot!!)
+                update(PhoneScreen.PYRAMID_TIME)
+            }
+            val p = FloatArray(2)
+            for ((what, world) in listOf(
+                "light" to Vector3f(lab.scene.light),
+                "probe" to Vector3f(lab.scene.probe.worldPoint(lab.scene))
+            )) {
+                assertTrue(ScreenRay().project(lab.viewProjection, world, lab.width, lab.height, p))
+                val x = s.glRect.left + p[0].toInt()
+                val y = s.glRect.top + p[1].toInt()
+                assertTrue("$name: $what at ($x, $y) inside the GL view", s.glRect.contains(x, y))
+                assertEquals(
+                    "$name: the UI is see-through at the $what ($x, $y)",
+                    0,
+                    Color.alpha(s.bitmap.getPixel(x, y))
+                )
+            }
+            val hint = s.activity.overlay.text.toString()
+            assertTrue("$name: the probe's numbers in the hint: $hint", hint.contains("Зонд: θ"))
+            val layout = s.activity.overlay.layout
+            val textBottom = s.activity.overlay.paddingTop + layout.getLineBottom(layout.lineCount - 1)
+            assertTrue("$name: the hint's text is not clipped", textBottom <= s.activity.overlay.height)
+        }
     }
 }

@@ -5,11 +5,14 @@ import org.joml.Vector3fc
 
 /**
  * The formula a [LightingControls] draws, with its numbers, for the hint (the same in every language: only symbols).
- * First line: Cres = F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp + Ks·cosᵖα·C) with the switched-on terms and their values; second:
- * F(D), the light's C = I·colour, Ca and Cp when they are not the objects' own. Numbers use a decimal point.
+ * First line: Cres = F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp + Ks·cosᵖα·C) with the switched-on terms and their values; second
+ * (when there is something to say): F(D), the light's C = I·colour, Ca and Cp. Numbers use a decimal point.
  */
 object FormulaText {
-    /** Two lines: the formula with numbers, then what its symbols are set to. */
+    /**
+     * The formula with numbers; then, after "; ", F(D), and, only where they are not the plain white light of
+     * intensity 1, C = I·colour, Ca and Cp (so the modes' own formulas stay one or two short lines).
+     */
     fun of(c: LightingControls): String {
         val terms = buildList {
             if (c.ambientOn) add("${n(c.ka)}·Ca·Cp")
@@ -19,13 +22,14 @@ object FormulaText {
         val sum = if (terms.isEmpty()) "0" else terms.joinToString(" + ")
         val dims = c.attenuationOn && c.kq > 0f
         val first = if (dims) "Cres = F(D)·($sum)" else "Cres = $sum"
-        val second = buildList {
+        val plainLight = c.intensity == 1f && c.lightColor == LightingControls.WHITE
+        val symbols = buildList {
             if (dims) add("F(D) = 1/(1 + ${n(c.kq)}·D²)")
-            add("C = ${n1(c.intensity)}·${rgb(c.lightColor)}")
-            add(if (c.ambientFollowsLight) "Ca = C" else "Ca = (1, 1, 1)")
+            if (!plainLight) add("C = ${n1(c.intensity)}·${rgb(c.lightColor)}")
+            if (c.ambientFollowsLight) add("Ca = C")
             c.surfaceColor?.let { add("Cp = ${rgb(it)}") }
-        }.joinToString("; ")
-        return "$first\n$second"
+        }
+        return if (symbols.isEmpty()) first else "$first\n" + symbols.joinToString("; ")
     }
 
     /** p as a superscript when it is a whole number (cos²⁰⁰α), else as ^(p). */

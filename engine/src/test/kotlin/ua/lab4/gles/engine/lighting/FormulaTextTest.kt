@@ -9,11 +9,11 @@ class FormulaTextTest {
     fun `each mode's formula with its numbers`() {
         assertEquals(
             "Cres = F(D)·(0.30·Ca·Cp + 0.40·cosθ·C·Cp + 0.30·cos²⁰⁰α·C)\n" +
-                "F(D) = 1/(1 + 0.20·D²); C = 2.0·(1, 1, 1); Ca = (1, 1, 1)",
+                "F(D) = 1/(1 + 0.20·D²); C = 2.0·(1, 1, 1)",
             FormulaText.of(LightingControls.of(Lighting.PYRAMID))
         )
         assertEquals(
-            "Cres = 0.30·Ca·Cp + 0.70·cos²⁰⁰α·C\nC = 1.0·(1, 1, 1); Ca = (1, 1, 1)",
+            "Cres = 0.30·Ca·Cp + 0.70·cos²⁰⁰α·C",
             FormulaText.of(LightingControls.of(Lighting.SPECULAR))
         )
         assertEquals(
@@ -32,13 +32,13 @@ class FormulaTextTest {
             surfaceColor = Vector3f(1f, 1f, 0f)
         )
         assertEquals(
-            "Cres = 0.40·cosθ·C·Cp + 0.30·cos^(2.5)α·C\nC = 2.0·(0, 1, 1); Ca = (1, 1, 1); Cp = (1, 1, 0)",
+            "Cres = 0.40·cosθ·C·Cp + 0.30·cos^(2.5)α·C\nC = 2.0·(0, 1, 1); Cp = (1, 1, 0)",
             FormulaText.of(c)
         )
         assertEquals("¹", FormulaText.exponent(1f))
         assertEquals("¹⁰⁰⁰", FormulaText.exponent(1000f))
         assertEquals(
-            "Cres = 0\nC = 2.0·(1, 1, 1); Ca = (1, 1, 1)",
+            "Cres = 0\nC = 2.0·(1, 1, 1)",
             FormulaText.of(
                 c.copy(diffuseOn = false, specularOn = false, lightColor = Vector3f(1f), surfaceColor = null)
             )
