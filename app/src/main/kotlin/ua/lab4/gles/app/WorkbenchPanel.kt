@@ -127,17 +127,24 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         val c = current ?: return
         val next = runCatching { edit(c) }.getOrNull() ?: return // out of range: keep what was there
         current = next
+        showing = true // the switches follow a slider without reporting back
+        ambient.isChecked = next.ambientOn
+        diffuse.isChecked = next.diffuseOn
+        specular.isChecked = next.specularOn
+        attenuation.isChecked = next.attenuationOn
+        showing = false
         lightColors.show(next.lightColor)
         surfaceColors.show(next.surfaceColor)
         listener.onControls(next)
     }
 
+    /** Moving a term's slider switches that term on (kq: on above 0), so the change always shows. */
     private fun LightingControls.with(scale: SliderScale, v: Float): LightingControls = when (scale) {
-        SliderScale.KA -> copy(ka = v)
-        SliderScale.KD -> copy(kd = v)
-        SliderScale.KS -> copy(ks = v)
-        SliderScale.SHININESS -> copy(shininess = v)
-        SliderScale.KQ -> copy(kq = v)
+        SliderScale.KA -> copy(ka = v, ambientOn = true)
+        SliderScale.KD -> copy(kd = v, diffuseOn = true)
+        SliderScale.KS -> copy(ks = v, specularOn = true)
+        SliderScale.SHININESS -> copy(shininess = v, specularOn = true)
+        SliderScale.KQ -> copy(kq = v, attenuationOn = v > 0f)
         SliderScale.INTENSITY -> copy(intensity = v)
     }
 

@@ -67,6 +67,7 @@ class MouseTouch(private val window: Long, private val lab: LightingLab) {
                     end()
                     WorkbenchKeys.apply(lab, key)?.let { change ->
                         println("${TITLES.getValue(lab.mode)}: $change\n${FormulaText.of(lab.scene.controls)}")
+                        System.out.flush()
                         onChange()
                         updateTitle()
                     }

@@ -91,6 +91,7 @@ fun main() {
         val moved = printed.color != renderer.probeTerms.color && !renderer.lab.scene.animates
         if (renderer.probeShown && (!printedShown || moved)) {
             println("probe: ${probeSummary(renderer.probeTerms)}")
+            System.out.flush()
             printed.set(renderer.probeTerms)
         }
         printedShown = renderer.probeShown

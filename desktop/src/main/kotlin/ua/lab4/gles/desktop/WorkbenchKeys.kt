@@ -32,7 +32,8 @@ import ua.lab4.gles.engine.scene.LightingLab
  * 5-9 the presets (diffuse only, diffuse + ambient, all three, the mode's own = reset, cyan light on yellow);
  * Q/A Ka up/down, W/S Kd, E/D Ks (0.05 steps), R/F p (×/÷ 1.25), T/G kq (0.05), Y/H I (0.1);
  * Z, X, C, V switch ambient, diffuse, specular, F(D); L and K cycle the light's and the surface's colour;
- * P the probe switch (a click or drag then probes), Backspace clears the probe. Values stop at their ranges.
+ * P the probe switch (a click or drag then probes), Backspace clears the probe. Values stop at their ranges; a
+ * coefficient's key switches its term on (p: specular; kq: F(D), off at 0), as the app's sliders do.
  */
 object WorkbenchKeys {
     /** The keys, for the window title and `--help`. */
@@ -65,16 +66,16 @@ object WorkbenchKeys {
 
     @Suppress("CyclomaticComplexMethod")
     private fun edit(c: LightingControls, key: Int): LightingControls? = when (key) {
-        GLFW_KEY_Q -> c.copy(ka = step(c.ka, K_STEP, 1f))
-        GLFW_KEY_A -> c.copy(ka = step(c.ka, -K_STEP, 1f))
-        GLFW_KEY_W -> c.copy(kd = step(c.kd, K_STEP, 1f))
-        GLFW_KEY_S -> c.copy(kd = step(c.kd, -K_STEP, 1f))
-        GLFW_KEY_E -> c.copy(ks = step(c.ks, K_STEP, 1f))
-        GLFW_KEY_D -> c.copy(ks = step(c.ks, -K_STEP, 1f))
-        GLFW_KEY_R -> c.copy(shininess = (c.shininess * P_FACTOR).coerceIn(P_MIN, P_MAX))
-        GLFW_KEY_F -> c.copy(shininess = (c.shininess / P_FACTOR).coerceIn(P_MIN, P_MAX))
-        GLFW_KEY_T -> c.copy(kq = step(c.kq, K_STEP, LightingControls.MAX_KQ))
-        GLFW_KEY_G -> c.copy(kq = step(c.kq, -K_STEP, LightingControls.MAX_KQ))
+        GLFW_KEY_Q -> c.copy(ka = step(c.ka, K_STEP, 1f), ambientOn = true)
+        GLFW_KEY_A -> c.copy(ka = step(c.ka, -K_STEP, 1f), ambientOn = true)
+        GLFW_KEY_W -> c.copy(kd = step(c.kd, K_STEP, 1f), diffuseOn = true)
+        GLFW_KEY_S -> c.copy(kd = step(c.kd, -K_STEP, 1f), diffuseOn = true)
+        GLFW_KEY_E -> c.copy(ks = step(c.ks, K_STEP, 1f), specularOn = true)
+        GLFW_KEY_D -> c.copy(ks = step(c.ks, -K_STEP, 1f), specularOn = true)
+        GLFW_KEY_R -> c.copy(shininess = (c.shininess * P_FACTOR).coerceIn(P_MIN, P_MAX), specularOn = true)
+        GLFW_KEY_F -> c.copy(shininess = (c.shininess / P_FACTOR).coerceIn(P_MIN, P_MAX), specularOn = true)
+        GLFW_KEY_T -> step(c.kq, K_STEP, LightingControls.MAX_KQ).let { c.copy(kq = it, attenuationOn = it > 0f) }
+        GLFW_KEY_G -> step(c.kq, -K_STEP, LightingControls.MAX_KQ).let { c.copy(kq = it, attenuationOn = it > 0f) }
         GLFW_KEY_Y -> c.copy(intensity = step(c.intensity, I_STEP, LightingControls.MAX_INTENSITY))
         GLFW_KEY_H -> c.copy(intensity = step(c.intensity, -I_STEP, LightingControls.MAX_INTENSITY))
         GLFW_KEY_Z -> c.copy(ambientOn = !c.ambientOn)

@@ -56,7 +56,7 @@ class PreviewIT {
     }
 
     @Test
-    fun `keys pick the modes, a drag puts the light under the cursor, Esc quits`() {
+    fun `keys pick the modes, a drag puts the light under the cursor, workbench keys and the probe work, Esc quits`() {
         val xvfb = tool("Xvfb", "xvfb")
         val xdotool = tool("xdotool", "xdotool")
         // A free display: no lock and no (possibly stale) socket left by an earlier run.
@@ -131,6 +131,24 @@ class PreviewIT {
                 now?.takeIf { moved.second - it.second > 20f && it == last }.also { last = now }
             }
             assertTrue(abs(raised.first - moved.first) < 60f, "rising moves the point up, not sideways: $raised")
+
+            // The workbench keys: a preset, a coefficient, then the probe on and a click on the quad.
+            run(xdotool, "key", "5")
+            poll("preset diffuse only in the title") { title().takeIf { it.contains("Cres = F(D)·(1.00·cosθ·C·Cp)") } }
+            run(xdotool, "key", "q")
+            poll("Ka up to 0.05") { title().takeIf { it.contains("Cres = F(D)·(0.05·Ca·Cp + 1.00·cosθ·C·Cp)") } }
+            run(xdotool, "key", "p")
+            poll("the probe on") { title().takeIf { it.contains("PROBE ON") } }
+            val log = File(ImageDiff.outputDir, "preview.log")
+            run(xdotool, "mousemove", "200", "650", "click", "1")
+            val line = poll("the probe's numbers on the console") {
+                log.readLines().firstOrNull { it.startsWith("probe: θ") }
+            }
+            assertTrue(line.contains("specular (0.000,0.000,0.000)"), "diffuse only: no specular term: $line")
+            // The light's disc is still where it was (the white N arrow now shares its colour, so look there).
+            val probed = screenshot("probed")
+            val disc = probed[raised.first.toInt(), raised.second.toInt()] and 0xFFFFFF
+            assertTrue(ImageDiff.channelError(disc, 0xFFFFFF) <= 2, "the light stayed: ${disc.toString(16)}")
 
             run(xdotool, "key", "Escape")
             assertTrue(preview.waitFor(10, TimeUnit.SECONDS), "Esc closes the preview")
