@@ -8,7 +8,8 @@ import org.joml.Vector3fc
  * A term that is switched off keeps its coefficient (switching it on again brings it back) but adds nothing:
  * [toLighting] gives it 0. [lightColor] is the light's hue (channels 0-1), [intensity] is I, so the shader's C is
  * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside the ranges
- * below are rejected ([require]); [LightingControls.parse]-style callers turn that into one clear line.
+ * below are rejected with an IllegalArgumentException naming the value (the panel keeps what it had, `shots`
+ * prints the message as one line and exits with 2).
  */
 data class LightingControls(
     val ka: Float,

@@ -2,6 +2,7 @@ package ua.lab4.gles.engine.render
 
 import org.joml.Matrix4f
 import org.joml.Matrix4fc
+import org.joml.Vector3fc
 import org.joml.Vector4f
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
@@ -144,7 +145,7 @@ class LightingRenderer(
     }
 
     /** The probed world point [p] in window pixels (origin bottom-left, as gl_FragCoord) into [probeWindow]. */
-    private fun projectProbe(p: org.joml.Vector3fc) {
+    private fun projectProbe(p: Vector3fc) {
         lab.viewProjection.transform(probeClip.set(p, 1f))
         val w = if (probeClip.w > 0f) probeClip.w else Float.NaN // behind the eye: no hole (no boxing takeIf)
         probeWindow[0] = (probeClip.x / w + 1f) * 0.5f * lab.width
