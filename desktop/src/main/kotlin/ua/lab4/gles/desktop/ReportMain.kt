@@ -110,6 +110,7 @@ object Report {
         val figures = File(o.out, "figures")
         figures.deleteRecursively()
         renderShots(ShotsOptions(out = figures, width = 540, height = 1200, components = true))
+        probeFigure(figures)
         val t = Texts.of(o.lang)
         val md = StringBuilder()
         md.appendLine("# ${t.title}").appendLine()
@@ -145,6 +146,7 @@ object Report {
                 "![${t.figure} ${n + 1}. ${caption(png.nameWithoutExtension, t)}](figures/${png.name}){ width=40% }"
             )
             md.appendLine().appendLine(parameters(spec, t)).appendLine()
+            spec.getAsJsonObject("probe")?.let { md.appendLine(probeTable(it, t)).appendLine() }
         }
         md.appendLine("## ${t.conclusions}").appendLine()
         for (prompt in t.prompts) md.appendLine("- *$prompt*")
@@ -168,6 +170,45 @@ object Report {
         check(process.waitFor() == 0) { "pandoc failed: $log" }
         return out
     }
+
+    /**
+     * figures/pyramid-probe.png: the Pyramid with the theory's "all three" set and the vector probe on its lit face
+     * (N, L, R, V drawn; the numbers go under the figure), for the control questions on cos θ, cos α and R.
+     */
+    private fun probeFigure(figures: File) {
+        val dir = File(figures, "probe")
+        renderShots(
+            ShotsOptions(
+                out = dir,
+                width = 540,
+                height = 1200,
+                mode = ua.lab4.gles.engine.scene.Mode.PYRAMID,
+                preset = ua.lab4.gles.engine.lighting.LightingPreset.ALL_THREE,
+                probe = PROBE_PIXEL
+            )
+        )
+        for (ext in listOf("png", "json")) File(dir, "pyramid.$ext").copyTo(File(figures, "pyramid-probe.$ext"), true)
+        dir.deleteRecursively()
+    }
+
+    /** The probe's numbers as a table (angles in degrees, colours rgb before the 0-1 clamp). */
+    private fun probeTable(p: JsonObject, t: Texts): String {
+        if (p.get("hit")?.asBoolean != true) return ""
+        fun n(key: String) = "%.3f".format(java.util.Locale.ROOT, p.get(key).asDouble)
+        fun rgb(key: String) = p.getAsJsonArray(key).joinToString(", ", "(", ")") {
+            "%.3f".format(java.util.Locale.ROOT, it.asDouble)
+        }
+        return "| θ, ° | α, ° | cos θ | cosᵖ α | D | F(D) | ${t.terms.getValue("Ia")} | " +
+            "${t.terms.getValue("Id")} | ${t.terms.getValue("Is")} | C |\n" +
+            "|---|---|---|---|---|---|---|---|---|---|\n" +
+            "| ${"%.1f".format(java.util.Locale.ROOT, p.get("thetaDegrees").asDouble)} | " +
+            "${"%.1f".format(java.util.Locale.ROOT, p.get("alphaDegrees").asDouble)} | ${n("cosTheta")} | " +
+            "${n("cosAlphaPowP")} | ${n("distance")} | ${n("attenuation")} | ${rgb("ambient")} | ${rgb("diffuse")} | " +
+            "${rgb("specular")} | ${rgb("color")} |"
+    }
+
+    /** A pixel on the Pyramid's lit face in the 540 × 1200 figure at t = 0.2 s. */
+    private val PROBE_PIXEL = 290 to 580
 
     private fun caption(stem: String, t: Texts): String {
         val parts = stem.split("-")
@@ -229,7 +270,10 @@ object Report {
                 ),
                 mapOf(
                     "ambient" to "лише фонова", "diffuse" to "лише дифузна", "specular" to "лише дзеркальна",
-                    "sum" to "сума", "noF" to "без F(D)", "t0.0" to "t = 0 с", "t0.2" to "t = 0,2 с",
+                    "sum" to "сума", "noF" to "без F(D)",
+                    "probe" to "зонд: вектори N, L, R, V у точці (Ka 0,5, Kd 0,3, Ks 0,2)",
+                    "Ia" to "фонова", "Id" to "дифузна", "Is" to "дзеркальна",
+                    "t0.0" to "t = 0 с", "t0.2" to "t = 0,2 с",
                     "t0.6" to "t = 0,6 с", "t1.0" to "t = 1 с", "t2.0" to "t = 2 с"
                 )
             )
@@ -253,7 +297,10 @@ object Report {
                 ),
                 mapOf(
                     "ambient" to "ambient only", "diffuse" to "diffuse only", "specular" to "specular only",
-                    "sum" to "the sum", "noF" to "without F(D)", "t0.0" to "t = 0 s", "t0.2" to "t = 0.2 s",
+                    "sum" to "the sum", "noF" to "without F(D)",
+                    "probe" to "the probe: N, L, R, V at a point (Ka 0.5, Kd 0.3, Ks 0.2)",
+                    "Ia" to "ambient", "Id" to "diffuse", "Is" to "specular",
+                    "t0.0" to "t = 0 s", "t0.2" to "t = 0.2 s",
                     "t0.6" to "t = 0.6 s", "t1.0" to "t = 1 s", "t2.0" to "t = 2 s"
                 )
             )
