@@ -55,6 +55,9 @@ class LightingControlsTest {
         val pyramid = LightingControls.of(Lighting.PYRAMID).copy(lightColor = Vector3f(0f, 1f, 1f)).toLighting()
         assertEquals(Vector3f(0f, 2f, 2f), pyramid.lightColor)
         assertEquals(Vector3f(1f), pyramid.ambientColor, "elsewhere Ca stays white")
+        assertEquals(Vector3f(0f, 1f, 1f), pyramid.pointColor, "the point in the light's hue at full brightness")
+        val off = LightingControls.of(Lighting.PYRAMID).copy(intensity = 0f).toLighting()
+        assertTrue(off.pointColor.x() > 0.2f, "a light turned down to 0 is still drawn, dim: ${off.pointColor}")
     }
 
     @Test
