@@ -2,7 +2,6 @@ package ua.lab4.gles.engine.scene
 
 import net.jqwik.api.ForAll
 import net.jqwik.api.Property
-import net.jqwik.api.constraints.FloatRange
 import net.jqwik.api.constraints.IntRange
 import net.jqwik.api.constraints.Size
 import org.junit.jupiter.api.Assertions.assertTrue
@@ -11,7 +10,7 @@ import org.junit.jupiter.api.Assertions.assertTrue
 class ProbeTouchPropertyTest {
     @Property(tries = 200)
     fun `random touches, NaN and switch flips keep a bounded state`(
-        @ForAll @Size(min = 1, max = 40) xs: List<@FloatRange(min = -200f, max = 1300f) Float>,
+        @ForAll @Size(min = 1, max = 40) xs: List<Float>, // any float: huge, negative, on and off the view
         @ForAll @IntRange(min = 0, max = 3) mode: Int,
         @ForAll @IntRange(min = 0, max = 1000) seed: Int
     ) {
