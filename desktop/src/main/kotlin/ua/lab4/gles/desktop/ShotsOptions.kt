@@ -69,6 +69,10 @@ data class ShotsOptions(
     companion object {
         private val MODES = Mode.entries.associateBy { it.shotName() }
 
+        /** Other spellings --mode takes (the enum's names, the menu's words). */
+        private val MODE_ALIASES = Mode.entries.associateBy { it.name.lowercase().replace('_', '-') } +
+            mapOf("nine-cubes" to Mode.NINE_CUBES, "ninecubes" to Mode.NINE_CUBES)
+
         /** Parses [args]; throws IllegalArgumentException with a readable one-line message (the usage for --help). */
         @Suppress("CyclomaticComplexMethod", "LongMethod")
         fun parse(args: Array<String>): ShotsOptions {
@@ -127,7 +131,11 @@ data class ShotsOptions(
                     "--mode" -> {
                         val v = value()
                         o = o.copy(
-                            mode = requireNotNull(MODES[v]) { "--mode wants ${MODES.keys.joinToString("|")}, got $v" }
+                            mode = requireNotNull(
+                                MODES[v.lowercase()] ?: MODE_ALIASES[v.lowercase().replace('_', '-')]
+                            ) {
+                                "--mode wants ${MODES.keys.joinToString("|")}, got $v"
+                            }
                         )
                     }
 

@@ -67,6 +67,14 @@ class ShotsOptionsTest {
             ShotsOptions.parse(arrayOf("--ks", "0.5")).controls(diffuse).specularOn,
             "--ks switches it on"
         )
+        assertEquals(
+            ua.lab4.gles.engine.scene.Mode.NINE_CUBES,
+            ShotsOptions.parse(arrayOf("--mode", "NINE_CUBES")).mode
+        )
+        assertEquals(
+            ua.lab4.gles.engine.lighting.LightingPreset.DIFFUSE_AMBIENT,
+            ShotsOptions.parse(arrayOf("--preset", "Diffuse_Ambient")).preset
+        )
     }
 
     @Test

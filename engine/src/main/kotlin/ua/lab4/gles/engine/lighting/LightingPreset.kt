@@ -41,8 +41,26 @@ enum class LightingPreset(val cliName: String) {
         val CYAN: Vector3fc = Vector3f(0f, 1f, 1f)
         val YELLOW: Vector3fc = Vector3f(1f, 1f, 0f)
 
-        /** The preset called [name] on the command line, or null. */
-        fun ofCliName(name: String): LightingPreset? = entries.firstOrNull { it.cliName == name }
+        /**
+         * The preset called [name] on the command line, or null: its [cliName] or an obvious other spelling (any
+         * case, `_` or a space for `-`, the enum's own name, `default`/`reset` for the mode's set).
+         */
+        fun ofCliName(name: String): LightingPreset? {
+            val n = name.trim().lowercase().replace('_', '-').replace(' ', '-')
+            return entries.firstOrNull { it.cliName == n || it.name.lowercase().replace('_', '-') == n }
+                ?: ALIASES[n]
+        }
+
+        private val ALIASES = mapOf(
+            "diffuse" to DIFFUSE_ONLY,
+            "ambient-diffuse" to DIFFUSE_AMBIENT,
+            "diffuse-and-ambient" to DIFFUSE_AMBIENT,
+            "all" to ALL_THREE,
+            "default" to MODE_DEFAULT,
+            "reset" to MODE_DEFAULT,
+            "assignment" to MODE_DEFAULT,
+            "cyan-yellow" to CYAN_ON_YELLOW
+        )
 
         private fun LightingControls.weights(ka: Float, kd: Float, ks: Float) = copy(
             ka = ka,
