@@ -51,18 +51,12 @@ class LabSurfaceView(
     /** Shows [mode]: switches the scene on the GL thread (which ends any gesture) and picks the render mode. */
     fun showMode(mode: Mode) {
         renderMode = renderModeFor(mode)
-        queueEvent {
-            engine.lab.select(mode)
-            latestSnapshot = engine.lab.snapshot()
-        }
-        requestRender()
+        onGl { engine.lab.select(mode) }
     }
 
     /** Sets [mode]'s workbench controls on the GL thread and redraws. */
-    fun setControls(mode: Mode, controls: LightingControls) = onGl {
-        engine.lab.scenes.getValue(mode).controls =
-            controls
-    }
+    fun setControls(mode: Mode, controls: LightingControls) =
+        onGl { engine.lab.scenes.getValue(mode).controls = controls }
 
     /** Turns the probe switch on or off on the GL thread (a one-pointer drag then probes instead of moving things). */
     fun setProbing(on: Boolean) = onGl { engine.lab.probing = on }

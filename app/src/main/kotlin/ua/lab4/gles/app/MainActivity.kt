@@ -135,9 +135,8 @@ class MainActivity : Activity() {
         panel.visibility = if (open) View.VISIBLE else View.GONE
         (overlay.parent as? android.view.ViewGroup)?.removeView(overlay)
         val column = side
-        val inColumn = column != null && open
         overlay.setTextSize(TypedValue.COMPLEX_UNIT_SP, if (open) HINT_TEXT_PANEL_SP else HINT_TEXT_SP)
-        if (column != null && inColumn) {
+        if (column != null && open) {
             column.addView(overlay, 0, LinearLayout.LayoutParams(MATCH, WRAP))
         } else {
             dock.addView(overlay, 0, LinearLayout.LayoutParams(MATCH, WRAP))
@@ -161,7 +160,7 @@ class MainActivity : Activity() {
             }
         }
         val column = side?.takeIf { it.visibility == View.VISIBLE }?.width ?: 0
-        view.cover(strip + column, if (dock.childCount > 0) dock.height.toFloat() else 0f)
+        view.cover(strip + column, dock.height.toFloat()) // an empty dock (landscape, panel open) is 0 high
     }
 
     /** Opens or closes the workbench panel. */
@@ -273,19 +272,8 @@ class MainActivity : Activity() {
         val bench = workbench
         val lines = buildList {
             // The toolbar shows the mode's name; in landscape (wide lines) the formula's two parts share one line.
-            bench?.let { b ->
-                addAll(
-                    b.hintLines().map {
-                        if (landscape &&
-                            !panelOpen
-                        ) {
-                            it.replace("\n", "; ")
-                        } else {
-                            it
-                        }
-                    }
-                )
-            }
+            val oneLine = landscape && !panelOpen
+            bench?.let { b -> addAll(b.hintLines().map { if (oneLine) it.replace("\n", "; ") else it }) }
             if (bench == null || bench.showsGestures) add(getString(ui.hint))
             surface?.let(::add)
         }

@@ -14,6 +14,9 @@ object PanelStyle {
     const val SWATCH_DP = 40f
     const val PADDING_DP = 8f
 
+    /** Width of a row's label ("Ka 0.30", "Light"), so the bars and swatches line up. */
+    const val LABEL_DP = 76f
+
     /** [dp] in pixels on this screen. */
     fun px(context: Context, dp: Float): Int = (dp * context.resources.displayMetrics.density + 0.5f).toInt()
 }

@@ -20,7 +20,7 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
     private val label = TextView(context).apply {
         setTextColor(PanelStyle.TEXT)
         setTextSize(TypedValue.COMPLEX_UNIT_SP, PanelStyle.TEXT_SP)
-        minWidth = PanelStyle.px(context, LABEL_DP)
+        minWidth = PanelStyle.px(context, PanelStyle.LABEL_DP)
     }
 
     /** The bar (public for tests and accessibility). */
@@ -62,9 +62,5 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
             else -> "%.2f"
         }
         label.text = context.getString(R.string.slider_value, scale.symbol, digits.format(Locale.ROOT, value))
-    }
-
-    private companion object {
-        const val LABEL_DP = 76f
     }
 }

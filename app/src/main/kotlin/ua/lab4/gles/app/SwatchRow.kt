@@ -34,7 +34,7 @@ class SwatchRow(
                 text = label
                 setTextColor(PanelStyle.TEXT)
                 setTextSize(TypedValue.COMPLEX_UNIT_SP, PanelStyle.TEXT_SP)
-                minWidth = PanelStyle.px(context, LABEL_DP)
+                minWidth = PanelStyle.px(context, PanelStyle.LABEL_DP)
             }
         )
         val choices = buildList {
@@ -86,7 +86,6 @@ class SwatchRow(
     }
 
     private companion object {
-        const val LABEL_DP = 76f
         const val MARGIN_DP = 4f
         const val RING_DP = 3f
         const val RING = 0xFFFFFFFF.toInt()

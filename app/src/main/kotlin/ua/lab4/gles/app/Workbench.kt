@@ -48,9 +48,6 @@ class Workbench(private val activity: Activity, lab: LightingLab, private val on
     /** Filled in by the GL thread after each frame. */
     val readout: ProbeReadout = ProbeReadout { activity.runOnUiThread(readProbe) }
 
-    /** The controls [mode] is drawn with now. */
-    fun controlsOf(mode: Mode): LightingControls = controls.getValue(mode)
-
     /** The menu or a restore switched to [newMode]: the panel shows its controls. */
     fun showMode(newMode: Mode) {
         mode = newMode

@@ -112,14 +112,19 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         sliders.getValue(SliderScale.SHININESS).show(controls.shininess)
         sliders.getValue(SliderScale.KQ).show(controls.kq)
         sliders.getValue(SliderScale.INTENSITY).show(controls.intensity)
-        ambient.isChecked = controls.ambientOn
-        diffuse.isChecked = controls.diffuseOn
-        specular.isChecked = controls.specularOn
-        attenuation.isChecked = controls.attenuationOn
-        lightColors.show(controls.lightColor)
-        surfaceColors.show(controls.surfaceColor)
+        showSwitchesAndColors(controls)
         probeSwitch.isChecked = probing
         showing = false
+    }
+
+    /** The term switches and the swatches for [c]; call with [showing] set, so nothing is reported back. */
+    private fun showSwitchesAndColors(c: LightingControls) {
+        ambient.isChecked = c.ambientOn
+        diffuse.isChecked = c.diffuseOn
+        specular.isChecked = c.specularOn
+        attenuation.isChecked = c.attenuationOn
+        lightColors.show(c.lightColor)
+        surfaceColors.show(c.surfaceColor)
     }
 
     private fun change(edit: (LightingControls) -> LightingControls) {
@@ -127,14 +132,9 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         val c = current ?: return
         val next = runCatching { edit(c) }.getOrNull() ?: return // out of range: keep what was there
         current = next
-        showing = true // the switches follow a slider without reporting back
-        ambient.isChecked = next.ambientOn
-        diffuse.isChecked = next.diffuseOn
-        specular.isChecked = next.specularOn
-        attenuation.isChecked = next.attenuationOn
+        showing = true // the switches follow a slider, the rings a swatch, without reporting back
+        showSwitchesAndColors(next)
         showing = false
-        lightColors.show(next.lightColor)
-        surfaceColors.show(next.surfaceColor)
         listener.onControls(next)
     }
 

@@ -17,3 +17,18 @@ fun <T> LabSurfaceView.onGlThread(block: () -> T): T {
     check(done.await(10, TimeUnit.SECONDS)) { "the GL thread did not run the event within 10 s" }
     return result!!.getOrThrow()
 }
+
+/**
+ * Parks the view's GL thread in a queued event until the returned latch is counted down: while it is parked, nothing
+ * queued after it runs, so a test can show that the UI thread itself changed nothing. Returns once it is parked.
+ */
+fun LabSurfaceView.parkGlThread(): CountDownLatch {
+    val release = CountDownLatch(1)
+    val parked = CountDownLatch(1)
+    queueEvent {
+        parked.countDown()
+        release.await(10, TimeUnit.SECONDS)
+    }
+    check(parked.await(10, TimeUnit.SECONDS)) { "the GL thread did not park within 10 s" }
+    return release
+}

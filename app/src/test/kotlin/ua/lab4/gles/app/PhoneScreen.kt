@@ -217,9 +217,6 @@ class PhoneScreen(
         )
     }
 
-    /** The edge strip's width over the GL view (what LabSurfaceView.cover is told). */
-    fun coveredRight(): Float = ua.lab4.gles.engine.input.EdgeStrip.width(glRect.width(), glRect.height())
-
     companion object {
         const val STATUS_DP = 24f
         const val NAVIGATION_DP = 48f

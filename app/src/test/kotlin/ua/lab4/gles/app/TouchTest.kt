@@ -1,8 +1,6 @@
 package ua.lab4.gles.app
 
 import android.view.MotionEvent
-import java.util.concurrent.CountDownLatch
-import java.util.concurrent.TimeUnit
 import org.joml.Vector3f
 import org.junit.Assert.assertEquals
 import org.junit.Assert.assertNotEquals
@@ -74,13 +72,7 @@ class TouchTest {
             val view = c.get().glView!!
             val lab = view.engine.lab
             view.onGlThread { lab.resize(1080, 2400) }
-            val gate = CountDownLatch(1)
-            val glThreadBlocked = CountDownLatch(1)
-            view.queueEvent {
-                glThreadBlocked.countDown()
-                gate.await(10, TimeUnit.SECONDS)
-            }
-            assertTrue(glThreadBlocked.await(10, TimeUnit.SECONDS))
+            val gate = view.parkGlThread()
             val before = Vector3f(lab.scene.light) // safe: the GL thread is parked
             view.dispatchTouchEvent(event(MotionEvent.ACTION_DOWN, 500f to 1150f))
             view.dispatchTouchEvent(event(MotionEvent.ACTION_MOVE, 600f to 1250f))

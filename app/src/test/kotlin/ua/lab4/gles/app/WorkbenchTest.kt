@@ -2,8 +2,6 @@ package ua.lab4.gles.app
 
 import android.view.MotionEvent
 import android.view.View
-import java.util.concurrent.CountDownLatch
-import java.util.concurrent.TimeUnit
 import org.joml.Vector3f
 import org.junit.Assert.assertArrayEquals
 import org.junit.Assert.assertEquals
@@ -64,13 +62,7 @@ class WorkbenchTest {
         laidOut(activity)
 
         // Hold the GL thread: the change must wait in its queue, not be made on the UI thread.
-        val release = CountDownLatch(1)
-        val holding = CountDownLatch(1)
-        view.queueEvent {
-            holding.countDown()
-            release.await(10, TimeUnit.SECONDS)
-        }
-        assertTrue(holding.await(10, TimeUnit.SECONDS))
+        val release = view.parkGlThread()
         val bar = panel.sliders.getValue(SliderScale.KA).bar
         assertTrue("the bar is laid out", bar.width > 0)
         tapAt(bar, 0.9f)

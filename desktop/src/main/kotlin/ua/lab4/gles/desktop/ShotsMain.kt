@@ -44,8 +44,7 @@ fun renderShots(options: ShotsOptions) {
         if (options.changesLighting) {
             for (scene in r.lab.scenes.values) scene.controls = options.controls(scene.defaultControls)
         }
-        val modes = options.mode?.let { listOf(it) } ?: Mode.entries
-        val frames = modes.map { Triple(it.shotName(), it, options.time) } +
+        val frames = options.modes.map { Triple(it.shotName(), it, options.time) } +
             if (options.mode != null) {
                 emptyList()
             } else {
@@ -85,7 +84,7 @@ private fun probeShot(r: HeadlessRenderer, mode: Mode, t: Float, x: Int, y: Int)
 
 /** Every mode's term figures ([termFigures]): same view and light, PNG + JSON each. */
 private fun writeComponents(r: HeadlessRenderer, options: ShotsOptions) {
-    for (mode in options.mode?.let { listOf(it) } ?: Mode.entries) {
+    for (mode in options.modes) {
         val scene = r.lab.scenes.getValue(mode)
         val own = scene.controls
         for ((name, controls) in termFigures(own)) {

@@ -46,6 +46,9 @@ data class ShotsOptions(
     /** Probed pixel (x, y), origin top-left. */
     val probe: Pair<Int, Int>? = null
 ) {
+    /** The modes to render: [mode] alone, or every mode. */
+    val modes: List<Mode> get() = mode?.let { listOf(it) } ?: Mode.entries
+
     /** Whether any workbench value was given (else every scene draws its own defaults). */
     val changesLighting: Boolean
         get() = preset != null || listOf(ka, kd, ks, shininess, kq, intensity, lightColor, surfaceColor).any {

@@ -1,7 +1,6 @@
 package ua.lab4.gles.desktop
 
 import org.junit.jupiter.api.AfterAll
-import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.TestInstance
 import org.junit.jupiter.api.extension.ExtendWith
 import org.junit.jupiter.params.ParameterizedTest
@@ -24,20 +23,8 @@ class ReferenceRenderTest {
 
     fun frames() = REFERENCE_FRAMES.map { (mode, t) -> org.junit.jupiter.params.provider.Arguments.of(mode, t) }
 
-    private fun check(renderer: HeadlessRenderer, mode: Mode, t: Float, tolerance: Int, tag: String) {
-        val actual = renderer.render(mode, t)
-        val reference = cpuReference(renderer.lab, t)
-        val expected = RgbaImage(renderer.width, renderer.height, reference.pixels)
-        val result = ImageDiff.compare(actual, expected, tolerance) { x, y ->
-            !reference.nearSilhouette(x, y) && !nearLightPoint(renderer.lab, x, y)
-        }
-        println("$tag $mode t=$t: $result")
-        assertTrue(result.compared > renderer.width * renderer.height / 2, "too few pixels compared: $result")
-        if (result.maxError > tolerance) {
-            val files = ImageDiff.writeFailure("reference-$tag-${mode.name.lowercase()}-t$t", actual, expected)
-            throw AssertionError("$tag $mode t=$t differs from the CPU reference: $result; see $files")
-        }
-    }
+    private fun check(renderer: HeadlessRenderer, mode: Mode, t: Float, tolerance: Int, tag: String) =
+        assertMatchesReference(renderer, mode, t, tolerance, "reference $tag ${mode.name.lowercase()} t$t")
 
     @ParameterizedTest(name = "highp {0} t={1}")
     @MethodSource("frames")

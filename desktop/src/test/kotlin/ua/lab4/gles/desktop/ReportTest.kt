@@ -2,7 +2,6 @@ package ua.lab4.gles.desktop
 
 import java.io.File
 import java.nio.file.Path
-import java.util.concurrent.TimeUnit
 import java.util.zip.ZipFile
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
@@ -59,19 +58,8 @@ class ReportTest {
         assertThrows<IllegalArgumentException> { ReportOptions.parse(arrayOf("--lang", "fr")) }
         assertThrows<IllegalArgumentException> { ReportOptions.parse(arrayOf("--name")) }
         assertThrows<IllegalArgumentException> { ReportOptions.parse(arrayOf("--colour", "red")) }
-        val java = File(System.getProperty("java.home"), "bin/java").path
-        val process = ProcessBuilder(
-            java,
-            "-cp",
-            System.getProperty("java.class.path"),
-            "ua.lab4.gles.desktop.ReportMain",
-            "--lang",
-            "fr"
-        )
-            .start()
-        val stderr = process.errorStream.bufferedReader().readText()
-        assertTrue(process.waitFor(60, TimeUnit.SECONDS))
-        assertEquals(2, process.exitValue())
-        assertEquals(listOf("--lang wants uk or en, got fr"), stderr.trim().lines())
+        val result = runMain("ua.lab4.gles.desktop.ReportMain", "--lang", "fr")
+        assertEquals(2, result.exitCode)
+        assertEquals(listOf("--lang wants uk or en, got fr"), result.stderr.trim().lines())
     }
 }

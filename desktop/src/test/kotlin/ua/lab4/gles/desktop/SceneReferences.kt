@@ -26,6 +26,36 @@ fun cpuReference(lab: LightingLab, timeSeconds: Float, lighting: Lighting = lab.
         .render(items)
 }
 
+/**
+ * Renders [mode] at [timeSeconds] with [renderer] and compares every pixel with the CPU reference for [lighting]
+ * (default: what the scene draws), leaving out pixels within 1 px of a silhouette or of the light point; prints the
+ * result as "[tag] …", requires more than [minComparedShare] of the pixels compared, and throws with the paths of
+ * the actual, expected and diff PNGs (named after [tag]) when a channel is off by more than [tolerance]/255.
+ */
+@Suppress("LongParameterList")
+fun assertMatchesReference(
+    renderer: HeadlessRenderer,
+    mode: Mode,
+    timeSeconds: Float,
+    tolerance: Int,
+    tag: String,
+    lighting: Lighting? = null,
+    minComparedShare: Double = 0.5
+) {
+    val actual = renderer.render(mode, timeSeconds)
+    val reference = cpuReference(renderer.lab, timeSeconds, lighting ?: renderer.lab.scene.lighting)
+    val expected = RgbaImage(renderer.width, renderer.height, reference.pixels)
+    val result = ImageDiff.compare(actual, expected, tolerance) { x, y ->
+        !reference.nearSilhouette(x, y) && !nearLightPoint(renderer.lab, x, y)
+    }
+    println("$tag: $result")
+    check(result.compared > renderer.width * renderer.height * minComparedShare) { "too few pixels compared: $result" }
+    if (result.maxError > tolerance) {
+        val files = ImageDiff.writeFailure(tag.replace(' ', '-'), actual, expected)
+        throw AssertionError("$tag differs from the CPU reference: $result; see $files")
+    }
+}
+
 /** Screen position (pixels, origin top-left) of the light, or null when it is not drawn. */
 fun lightOnScreen(lab: LightingLab): FloatArray? {
     if (!lab.scene.drawsLight) return null

@@ -4,7 +4,6 @@ import com.google.gson.JsonObject
 import com.google.gson.JsonParser
 import java.io.File
 import java.nio.file.Files
-import java.util.concurrent.TimeUnit
 import org.joml.Vector3d
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
@@ -93,18 +92,8 @@ class ShotsWorkbenchTest {
 
     @Test
     fun `an out-of-range value exits with 2 and one line`() {
-        val java = File(System.getProperty("java.home"), "bin/java").path
-        val process = ProcessBuilder(
-            java,
-            "-cp",
-            System.getProperty("java.class.path"),
-            "ua.lab4.gles.desktop.ShotsMain",
-            "--shininess",
-            "5000"
-        ).redirectOutput(ProcessBuilder.Redirect.DISCARD).start()
-        val stderr = process.errorStream.bufferedReader().readText()
-        assertTrue(process.waitFor(60, TimeUnit.SECONDS))
-        assertEquals(2, process.exitValue())
-        assertEquals(listOf("--shininess wants a number 1-1000, got 5000"), stderr.trim().lines())
+        val result = runMain("ua.lab4.gles.desktop.ShotsMain", "--shininess", "5000")
+        assertEquals(2, result.exitCode)
+        assertEquals(listOf("--shininess wants a number 1-1000, got 5000"), result.stderr.trim().lines())
     }
 }

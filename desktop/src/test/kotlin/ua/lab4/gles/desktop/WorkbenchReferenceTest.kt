@@ -7,7 +7,6 @@ import net.jqwik.api.ForAll
 import net.jqwik.api.Property
 import net.jqwik.api.Provide
 import org.joml.Vector3f
-import org.junit.jupiter.api.Assertions.assertTrue
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingVariant
@@ -32,18 +31,16 @@ class WorkbenchReferenceTest {
         val scene = r.lab.scenes.getValue(case.mode)
         scene.controls = case.controls
         (scene as? LitByDraggedLight)?.lightDrag?.set(case.light.x, case.light.y, case.light.z)
-        val actual = r.render(case.mode, case.time)
-        val reference = cpuReference(r.lab, case.time, expectedLighting(case))
-        val expected = RgbaImage(r.width, r.height, reference.pixels)
-        val result = ImageDiff.compare(actual, expected, TOLERANCE) { x, y ->
-            !reference.nearSilhouette(x, y) && !nearLightPoint(r.lab, x, y)
-        }
-        println("workbench $case: $result")
-        assertTrue(result.compared > r.width * r.height / 3, "too few pixels compared: $result")
-        if (result.maxError > TOLERANCE) {
-            val files = ImageDiff.writeFailure("workbench-${case.mode.name.lowercase()}", actual, expected)
-            throw AssertionError("$case differs from the CPU reference: $result; see $files")
-        }
+        println("workbench $case")
+        assertMatchesReference(
+            r,
+            case.mode,
+            case.time,
+            TOLERANCE,
+            "workbench ${case.mode.name.lowercase()}",
+            expectedLighting(case),
+            minComparedShare = 1.0 / 3
+        )
     }
 
     private fun expectedLighting(case: Case): Lighting {

@@ -112,7 +112,8 @@ data class LightingControls(
                 specularOn = v.specular,
                 attenuationOn = v.attenuated,
                 lightColor = lighting.pointColor,
-                ambientFollowsLight = lighting.ambientColor == lighting.lightColor && intensity != 1f
+                // Nine Cubes' ambient is the light's own (not plain white): it keeps following the light.
+                ambientFollowsLight = lighting.ambientColor != WHITE && lighting.ambientColor == lighting.lightColor
             )
         }
 

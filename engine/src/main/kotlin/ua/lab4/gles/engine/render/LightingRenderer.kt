@@ -124,16 +124,16 @@ class LightingRenderer(
         probeShown = probed
         if (!scene.drawsLight && !probed) return
         val markers = resources.point
-        if (probed) projectProbe(scene.probe.worldPoint(scene))
+        val origin = if (probed) scene.probe.worldPoint(scene) else null
+        if (origin != null) projectProbe(origin)
         markers.begin(view, projection, probed, probeWindow[0], probeWindow[1])
         if (scene.drawsLight) markers.drawLight(scene.light, scene.lighting.pointColor)
-        if (probed) drawProbe(markers, scene)
+        if (origin != null) drawProbe(markers, origin, scene.camera.eye)
     }
 
     /** N, L, R and V as arrows from the probed point, over everything (no depth test, both sides of each ribbon). */
-    private fun drawProbe(markers: PointProgram, scene: Scene) {
-        val origin = scene.probe.worldPoint(scene)
-        val length = origin.distance(scene.camera.eye) * ARROW_PER_DISTANCE
+    private fun drawProbe(markers: PointProgram, origin: Vector3fc, eye: Vector3fc) {
+        val length = origin.distance(eye) * ARROW_PER_DISTANCE
         gl.glDisable(GlConstants.GL_DEPTH_TEST)
         gl.glDisable(GlConstants.GL_CULL_FACE)
         markers.drawArrow(origin, probeTerms.normal, length, ProbeColors.NORMAL)
