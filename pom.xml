@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Lab4_GLES: the Maven reactor that builds and tests everything on this machine.
      Library versions live here as properties AND in gradle/libs.versions.toml (for Android Studio);
-     app/src/test/.../BuildConsistencyTest fails when the two disagree. -->
+     tools/build-check (BuildConsistencyTest) fails when the two disagree. -->
 <project xmlns="http://maven.apache.org/POM/4.0.0"
          xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
          xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">
@@ -14,8 +14,11 @@
 
   <modules>
     <module>engine</module>
+    <module>cli</module>
     <module>app</module>
     <module>desktop</module>
+    <!-- Maven only: checks that the Gradle files (for Android Studio) say what this reactor builds -->
+    <module>tools/build-check</module>
   </modules>
 
   <properties>
@@ -34,7 +37,6 @@
     <junit4.version>4.13.2</junit4.version>
     <robolectric.version>4.18.1</robolectric.version>
     <tomlj.version>2.2.0</tomlj.version>
-    <picocli.version>4.7.7</picocli.version>
     <androidx.test.monitor.version>1.8.0</androidx.test.monitor.version>
     <espresso.idling.version>3.7.0</espresso.idling.version>
     <!-- build tools (Maven only) -->
@@ -66,6 +68,19 @@
       <dependency>
         <groupId>ua.lab4.gles</groupId>
         <artifactId>lab4-engine</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <!-- the engine's test fixtures (engine/src/testFixtures): RecordingGl, FaultyGl, PackageStack -->
+      <dependency>
+        <groupId>ua.lab4.gles</groupId>
+        <artifactId>lab4-engine</artifactId>
+        <version>${project.version}</version>
+        <type>test-jar</type>
+        <scope>test</scope>
+      </dependency>
+      <dependency>
+        <groupId>ua.lab4.gles</groupId>
+        <artifactId>lab4-cli</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

@@ -1,5 +1,5 @@
 // Android Studio / Gradle entry point. Not exercised by CI here (no Gradle, no Google Maven on this machine):
-// the Maven reactor (pom.xml) builds the same modules; BuildConsistencyTest keeps both in step.
+// the Maven reactor (pom.xml) builds the same modules; tools/build-check (BuildConsistencyTest, Maven only) keeps both in step.
 pluginManagement {
     repositories {
         google()
@@ -17,4 +17,4 @@ dependencyResolutionManagement {
 }
 
 rootProject.name = "Lab4_GLES"
-include(":engine", ":app", ":desktop")
+include(":engine", ":cli", ":app", ":desktop")

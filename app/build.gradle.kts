@@ -52,6 +52,8 @@ dependencies {
     testImplementation(platform(libs.junit.bom))
     testImplementation(libs.junit.jupiter)
     testImplementation(libs.junit.vintage.engine)
-    testImplementation(libs.tomlj)
+    testImplementation(testFixtures(project(":engine")))
+    testImplementation(project(":cli")) // the phone-screen program's command line
+    testImplementation(libs.picocli)
     testRuntimeOnly(libs.junit.platform.launcher)
 }

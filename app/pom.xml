@@ -63,9 +63,22 @@
       <artifactId>junit-vintage-engine</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- the engine's test fixtures (RecordingGl, PackageStack) -->
     <dependency>
-      <groupId>org.tomlj</groupId>
-      <artifactId>tomlj</artifactId>
+      <groupId>ua.lab4.gles</groupId>
+      <artifactId>lab4-engine</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
+    <!-- the phone-screen program's command line (src/screens): the tools' one convention, on picocli -->
+    <dependency>
+      <groupId>ua.lab4.gles</groupId>
+      <artifactId>lab4-cli</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>info.picocli</groupId>
+      <artifactId>picocli</artifactId>
       <scope>test</scope>
     </dependency>
   </dependencies>
@@ -251,6 +264,7 @@
             <lab4.applicationId>${lab4.applicationId}</lab4.applicationId>
             <lab4.minSdk>${lab4.minSdk}</lab4.minSdk>
             <lab4.targetSdk>${lab4.targetSdk}</lab4.targetSdk>
+            <lab4.versionName>${lab4.versionName}</lab4.versionName>
           </systemPropertyVariables>
         </configuration>
         <executions>
@@ -268,7 +282,6 @@
           <systemPropertyVariables>
             <robolectric.offline>true</robolectric.offline>
             <robolectric.dependency.dir>${robolectric.deps.dir}</robolectric.dependency.dir>
-            <lab4.rootDir>${maven.multiModuleProjectDirectory}</lab4.rootDir>
             <lab4.apkDir>${android.build.dir}</lab4.apkDir>
           </systemPropertyVariables>
           <additionalClasspathElements>

@@ -31,6 +31,7 @@ val lwjglNatives: String = run {
 
 dependencies {
     implementation(project(":engine"))
+    implementation(project(":cli"))
     implementation(libs.lwjgl)
     implementation(libs.lwjgl.egl)
     implementation(libs.lwjgl.opengles)
@@ -40,6 +41,7 @@ dependencies {
     runtimeOnly(variantOf(libs.lwjgl.glfw) { classifier(lwjglNatives) })
     implementation(libs.gson)
     implementation(libs.picocli)
+    testImplementation(testFixtures(project(":engine")))
     testImplementation(platform(libs.junit.bom))
     testImplementation(libs.junit.jupiter)
     testImplementation(libs.jqwik)

@@ -37,14 +37,20 @@
       <groupId>com.google.code.gson</groupId>
       <artifactId>gson</artifactId>
     </dependency>
-    <!-- the desktop tools' command lines (the cli package) -->
+    <!-- the tools' command lines: the one convention (cli module) and picocli's annotations -->
+    <dependency>
+      <groupId>ua.lab4.gles</groupId>
+      <artifactId>lab4-cli</artifactId>
+    </dependency>
     <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>
     <dependency>
-      <groupId>info.picocli</groupId>
-      <artifactId>picocli</artifactId>
+      <groupId>ua.lab4.gles</groupId>
+      <artifactId>lab4-engine</artifactId>
+      <type>test-jar</type>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>

@@ -5,6 +5,8 @@ import org.jetbrains.kotlin.gradle.dsl.JvmTarget
 
 plugins {
     `java-library`
+    // src/testFixtures/kotlin: the Gl test doubles and the package-stack check every module's tests share
+    `java-test-fixtures`
     alias(libs.plugins.kotlin.jvm)
 }
 

@@ -51,6 +51,33 @@
           </execution>
         </executions>
       </plugin>
+      <!-- The test fixtures every module's tests share (RecordingGl, FaultyGl, PackageStack): a source folder of
+           their own, compiled with the engine's tests and published as the engine's test-jar with nothing else in
+           it; app and desktop depend on it with <type>test-jar</type>. Gradle: the java-test-fixtures plugin, whose
+           default folder is the same src/testFixtures/kotlin. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>build-helper-maven-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>add-test-fixtures</id>
+            <phase>generate-test-sources</phase>
+            <goals><goal>add-test-source</goal></goals>
+            <configuration><sources><source>${project.basedir}/src/testFixtures/kotlin</source></sources></configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>test-fixtures-jar</id>
+            <goals><goal>test-jar</goal></goals>
+            <configuration><includes><include>ua/lab4/gles/engine/testing/**</include></includes></configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -43,6 +43,7 @@ class ApkIT {
         assertTrue(badging.contains("package: name='${System.getProperty("lab4.applicationId")}'"), badging)
         assertTrue(badging.contains("sdkVersion:'${System.getProperty("lab4.minSdk")}'"), badging)
         assertTrue(badging.contains("targetSdkVersion:'${System.getProperty("lab4.targetSdk")}'"), badging)
+        assertTrue(badging.contains("versionName='${System.getProperty("lab4.versionName")}'"), badging)
         assertTrue(badging.contains("uses-gl-es: '0x30002'"), badging)
         assertTrue(badging.contains("launchable-activity: name='ua.lab4.gles.app.MainActivity'"), badging)
         assertTrue(badging.contains("application-label:'Lab4_GLES'"), badging)

@@ -14,9 +14,11 @@ import ua.lab4.gles.app.gl.GlesRenderer
 import ua.lab4.gles.app.gl.ProbeReadout
 import ua.lab4.gles.app.gl.SurfaceFormat
 import ua.lab4.gles.engine.gl.CheckedGl
+import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.AnimationClock
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /**
  * GL failures reach the screen: the renderer reports a change of the engine's failure after onSurfaceCreated AND
@@ -27,19 +29,18 @@ import ua.lab4.gles.engine.scene.AnimationClock
 class FailureReportTest {
     private val reports = mutableListOf<RenderFailure?>()
 
-    private fun renderer(fake: FakeGl) =
-        GlesRenderer(LightingRenderer(CheckedGl(fake.gl)), AnimationClock(), ProbeReadout { }) { reports += it }
+    private fun renderer(fake: RecordingGl) =
+        GlesRenderer(LightingRenderer(CheckedGl(fake)), AnimationClock(), ProbeReadout { }) { reports += it }
 
     @Test
     fun `a GL error mid-frame is reported after that frame, once, and cleared by a new surface`() {
-        val fake = FakeGl()
+        val fake = RecordingGl()
         val r = renderer(fake)
         r.onSurfaceCreated(null, null)
         r.onSurfaceChanged(null, 100, 200)
         r.onDrawFrame(null)
         assertTrue("nothing to report while drawing works", reports.isEmpty())
-        fake.failNextCall = true
-        fake.clearColors.clear()
+        fake.nextError = GlConstants.GL_OUT_OF_MEMORY
         r.onDrawFrame(null)
         assertEquals(1, reports.size)
         assertEquals(RenderFailure.Kind.GL_CALL, reports[0]!!.kind)
@@ -47,7 +48,7 @@ class FailureReportTest {
         assertEquals(
             "the failing frame ends in the error colour",
             LightingRenderer.ERROR_COLOR[0],
-            fake.clearColors.last()
+            fake.lastClearColor[0]
         )
         r.onDrawFrame(null)
         assertEquals("the next frame draws again (the fault is gone): reported once", 2, reports.size)
@@ -59,7 +60,7 @@ class FailureReportTest {
 
     @Test
     fun `shaders that do not build are reported as such after onSurfaceCreated`() {
-        val r = renderer(FakeGl().apply { brokenShaders = true })
+        val r = renderer(RecordingGl().apply { compileStatus = 0 })
         r.onSurfaceCreated(null, null)
         assertEquals(RenderFailure.Kind.SHADERS, reports.single()!!.kind)
     }

@@ -15,6 +15,7 @@ import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /**
  * The probe's numbers from the GL thread to the hint: GlesRenderer hands them to the readout after every frame;
@@ -27,7 +28,7 @@ class ProbeReadoutTest {
     fun `each frame's numbers reach the readout, asked for once until read`() {
         var asks = 0
         val readout = ProbeReadout(intervalNanos = 0L) { asks++ }
-        val engine = LightingRenderer(CheckedGl(FakeGl().gl))
+        val engine = LightingRenderer(CheckedGl(RecordingGl()))
         val clock = AnimationClock().apply { resume() }
         val r = GlesRenderer(engine, clock, readout) { }
         r.onSurfaceCreated(null, null)

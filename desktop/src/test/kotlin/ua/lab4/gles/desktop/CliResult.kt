@@ -2,7 +2,7 @@ package ua.lab4.gles.desktop
 
 import java.io.ByteArrayOutputStream
 import java.io.PrintStream
-import ua.lab4.gles.desktop.cli.Cli
+import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.desktop.shots.ShotRequest
 import ua.lab4.gles.desktop.shots.ShotsCommand
 

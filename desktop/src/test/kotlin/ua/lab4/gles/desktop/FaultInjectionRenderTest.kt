@@ -10,10 +10,9 @@ import ua.lab4.gles.desktop.gl.HeadlessContext
 import ua.lab4.gles.desktop.gl.LwjglGl
 import ua.lab4.gles.desktop.gl.OffscreenTarget
 import ua.lab4.gles.engine.gl.CheckedGl
-import ua.lab4.gles.engine.gl.Gl
-import ua.lab4.gles.engine.gl.GlException
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.testing.FaultyGl
 
 /**
  * Faults injected into the real renderer on Mesa: an error during the warm-up must not leave its 1×1 scissor on
@@ -22,16 +21,6 @@ import ua.lab4.gles.engine.scene.Mode
  */
 @ExtendWith(NeedsHeadlessGl::class)
 class FaultInjectionRenderTest {
-    /** The real backend; its draw calls fail while [failing]. */
-    private class FaultyGl(private val gl: Gl) : Gl by gl {
-        var failing = false
-
-        override fun glDrawArrays(mode: Int, first: Int, count: Int) {
-            if (failing) throw GlException("injected: glDrawArrays failed")
-            gl.glDrawArrays(mode, first, count)
-        }
-    }
-
     private fun errorPixel(): Int {
         val c = LightingRenderer.ERROR_COLOR
         fun byte(v: Float) = (v * 255f + 0.5f).toInt()
@@ -45,7 +34,7 @@ class FaultInjectionRenderTest {
                 val faulty = FaultyGl(LwjglGl())
                 val renderer = LightingRenderer(CheckedGl(faulty))
                 target.bind()
-                faulty.failing = true
+                faulty.failingDraws = true
                 renderer.onSurfaceCreated()
                 renderer.onSurfaceChanged(W, H)
                 assertNotNull(renderer.failure)
@@ -55,7 +44,7 @@ class FaultInjectionRenderTest {
                 val wrong = broken.count { (it and 0xFFFFFF) != error }
                 assertEquals(0, wrong, "pixels not in the error colour (of ${broken.size})")
 
-                faulty.failing = false
+                faulty.failingDraws = false
                 renderer.lab.select(Mode.DIFFUSE)
                 renderer.drawFrame(0.0)
                 assertNull(renderer.failure, "${renderer.failure}")

@@ -5,8 +5,8 @@ import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.ValueSource
+import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.desktop.bench.BenchCommand
-import ua.lab4.gles.desktop.cli.Cli
 import ua.lab4.gles.desktop.preview.PreviewCommand
 import ua.lab4.gles.desktop.screens.ScreensCommand
 import ua.lab4.gles.desktop.shots.ShotsCommand

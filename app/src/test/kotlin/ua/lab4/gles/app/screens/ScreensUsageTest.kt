@@ -1,28 +1,65 @@
 package ua.lab4.gles.app.screens
 
+import java.io.ByteArrayOutputStream
 import java.io.File
+import java.io.PrintStream
 import org.junit.Assert.assertEquals
 import org.junit.Assert.assertNull
-import org.junit.Assert.assertThrows
 import org.junit.Test
+import ua.lab4.gles.cli.Cli
 
 /**
  * `./lab4 screens --help` prints app/help/screens.txt without building anything (a fresh clone answers at once):
- * that file must be what the program itself prints for `--help`, and a bad argument must be refused with a message.
+ * that file must be what the program itself prints for `--help` (the [Cli] convention, as the desktop tools), and
+ * a bad argument is refused in one line with exit 2. After changing an option, run this test with
+ * `-Dlab4.updateHelp=true` to rewrite the file.
  */
 class ScreensUsageTest {
-    private val helpFile = listOf(File("help/screens.txt"), File("app/help/screens.txt")).first { it.isFile }
+    private val helpFile = listOf(File("help/screens.txt"), File("app/help/screens.txt")).first {
+        it.parentFile.isDirectory
+    }
 
-    @Test
-    fun `the committed help is the program's own usage`() {
-        assertEquals(ScreensOptions.USAGE + "\n", helpFile.readText())
-        assertNull("--help asks for the usage", ScreensOptions.parse(listOf("--help")))
+    private class Parsed(val exitCode: Int?, val stdout: String, val stderr: String)
+
+    private fun parse(command: PhoneScreensCommand, vararg args: String): Parsed {
+        val out = ByteArrayOutputStream()
+        val err = ByteArrayOutputStream()
+        val code = Cli.parse(command, arrayOf(*args), PrintStream(out, true, "UTF-8"), PrintStream(err, true, "UTF-8"))
+        return Parsed(code, out.toString("UTF-8"), err.toString("UTF-8"))
     }
 
     @Test
-    fun `a bad argument names itself`() {
-        val e = assertThrows(IllegalArgumentException::class.java) { ScreensOptions.parse(listOf("--bogus")) }
-        assertEquals("unknown argument '--bogus'", e.message)
-        assertThrows(IllegalArgumentException::class.java) { ScreensOptions.parse(listOf("--font", "9")) }
+    fun `the committed help is the program's own usage`() {
+        val usage = Cli.usage(PhoneScreensCommand())
+        if (System.getProperty("lab4.updateHelp") == "true") helpFile.writeText(usage)
+        assertEquals("$helpFile is stale: run with -Dlab4.updateHelp=true", usage, helpFile.readText())
+        val help = parse(PhoneScreensCommand(), "--help")
+        assertEquals(0, help.exitCode)
+        assertEquals(usage, help.stdout)
+    }
+
+    @Test
+    fun `a bad argument is one line on stderr with exit 2`() {
+        for (args in listOf(
+            arrayOf("--bogus"),
+            arrayOf("--font", "9"),
+            arrayOf("--device", "100x100"),
+            arrayOf("--device", "tall")
+        )) {
+            val result = parse(PhoneScreensCommand(), *args)
+            val what = args.joinToString(" ")
+            assertEquals(what, Cli.BAD_ARGUMENT, result.exitCode)
+            assertEquals("$what: ${result.stderr}", 1, result.stderr.trimEnd().lines().size)
+            assertEquals(what, "", result.stdout)
+        }
+    }
+
+    @Test
+    fun `good arguments are taken`() {
+        val command = PhoneScreensCommand()
+        assertNull(parse(command, "--out", "x", "--device", "360x640", "--font", "2").exitCode)
+        assertEquals(File("x"), command.out)
+        assertEquals(360 to 640, command.device.width to command.device.height)
+        assertEquals(2f, command.font)
     }
 }

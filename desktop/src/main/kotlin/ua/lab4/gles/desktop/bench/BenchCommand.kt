@@ -3,8 +3,8 @@ package ua.lab4.gles.desktop.bench
 import java.io.File
 import picocli.CommandLine.Command
 import picocli.CommandLine.Option
-import ua.lab4.gles.desktop.cli.Cli
-import ua.lab4.gles.desktop.cli.Size
+import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.Size
 
 /** `./lab4 bench`'s command line (picocli, the [Cli] convention): parsed and checked into a [BenchRequest]. */
 @Command(

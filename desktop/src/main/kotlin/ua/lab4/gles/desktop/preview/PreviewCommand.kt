@@ -2,8 +2,8 @@ package ua.lab4.gles.desktop.preview
 
 import picocli.CommandLine.Command
 import picocli.CommandLine.Option
-import ua.lab4.gles.desktop.cli.Cli
-import ua.lab4.gles.desktop.cli.Size
+import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.Size
 
 /** `./lab4 preview`'s command line (picocli, the [Cli] convention): the window size, then [runPreview]. */
 @Command(

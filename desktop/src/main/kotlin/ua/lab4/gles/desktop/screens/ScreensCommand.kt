@@ -4,7 +4,7 @@ import java.io.File
 import picocli.CommandLine.Command
 import picocli.CommandLine.Option
 import picocli.CommandLine.Parameters
-import ua.lab4.gles.desktop.cli.Cli
+import ua.lab4.gles.cli.Cli
 
 /** The screen composer's command line (picocli, the [Cli] convention): two folders, then [composeScreens]. */
 @Command(

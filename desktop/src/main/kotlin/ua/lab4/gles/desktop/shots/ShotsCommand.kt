@@ -3,11 +3,11 @@ package ua.lab4.gles.desktop.shots
 import java.io.File
 import picocli.CommandLine.Command
 import picocli.CommandLine.Option
-import ua.lab4.gles.desktop.cli.Cli
-import ua.lab4.gles.desktop.cli.Pixel
-import ua.lab4.gles.desktop.cli.Rgb
-import ua.lab4.gles.desktop.cli.Size
-import ua.lab4.gles.desktop.cli.Xyz
+import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.Pixel
+import ua.lab4.gles.cli.Rgb
+import ua.lab4.gles.cli.Size
+import ua.lab4.gles.cli.Xyz
 import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.LightingPreset
 import ua.lab4.gles.engine.scene.Mode

@@ -3,6 +3,7 @@ package ua.lab4.gles.engine.gl
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.assertThrows
+import ua.lab4.gles.engine.testing.RecordingGl
 
 class CheckedGlTest {
     @Test

@@ -5,6 +5,7 @@ import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.assertThrows
 import ua.lab4.gles.engine.geometry.VertexLayout
+import ua.lab4.gles.engine.testing.RecordingGl
 
 class ShaderProgramTest {
     private val vertex = ShaderSource.load("lit.vert")

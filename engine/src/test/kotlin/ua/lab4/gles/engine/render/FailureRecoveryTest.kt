@@ -7,43 +7,21 @@ import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.gl.CheckedGl
-import ua.lab4.gles.engine.gl.Gl
-import ua.lab4.gles.engine.gl.GlConstants
-import ua.lab4.gles.engine.gl.RecordingGl
+import ua.lab4.gles.engine.testing.FaultyGl
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /**
  * Faults injected into GL calls (issue 20): the warm-up's 1×1 scissor never outlives an error, and a failure clears
  * as soon as a frame draws again, without a new surface (preserveEGLContextOnPause keeps the context).
  */
 class FailureRecoveryTest {
-    /** Fails the draw calls while [failing]; tracks whether the scissor test is on. */
-    private class FaultyGl(private val gl: RecordingGl) : Gl by gl {
-        var failing = false
-        var scissorOn = false
-
-        override fun glDrawArrays(mode: Int, first: Int, count: Int) {
-            gl.glDrawArrays(mode, first, count)
-            if (failing) gl.nextError = GlConstants.GL_INVALID_OPERATION
-        }
-
-        override fun glEnable(cap: Int) {
-            if (cap == GlConstants.GL_SCISSOR_TEST) scissorOn = true
-            gl.glEnable(cap)
-        }
-
-        override fun glDisable(cap: Int) {
-            if (cap == GlConstants.GL_SCISSOR_TEST) scissorOn = false
-            gl.glDisable(cap)
-        }
-    }
-
     private val raw = RecordingGl()
     private val faulty = FaultyGl(raw)
     private val renderer = LightingRenderer(CheckedGl(faulty))
 
     @Test
     fun `an error during the warm-up leaves no scissor on, and the error colour covers the frame`() {
-        faulty.failing = true
+        faulty.failingDraws = true
         renderer.onSurfaceCreated()
         assertNotNull(renderer.failure)
         assertFalse(faulty.scissorOn, "the warm-up's 1x1 scissor is still on")
@@ -55,10 +33,10 @@ class FailureRecoveryTest {
 
     @Test
     fun `after a warm-up error the next working frame draws the scene and clears the failure`() {
-        faulty.failing = true
+        faulty.failingDraws = true
         renderer.onSurfaceCreated()
         renderer.onSurfaceChanged(100, 200)
-        faulty.failing = false
+        faulty.failingDraws = false
         raw.reset()
         renderer.drawFrame(0.0)
         assertNull(renderer.failure, "${renderer.failure}")
@@ -72,12 +50,12 @@ class FailureRecoveryTest {
         renderer.onSurfaceCreated()
         renderer.onSurfaceChanged(100, 200)
         renderer.drawFrame(0.0)
-        faulty.failing = true
+        faulty.failingDraws = true
         renderer.drawFrame(0.0)
         assertEquals(RenderFailure.Kind.GL_CALL, renderer.failure?.kind)
         renderer.drawFrame(0.0)
         assertNotNull(renderer.failure, "still failing")
-        faulty.failing = false
+        faulty.failingDraws = false
         raw.reset()
         renderer.drawFrame(0.0)
         assertNull(renderer.failure)

@@ -6,8 +6,8 @@ import org.junit.jupiter.api.Assertions.assertNotNull
 import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import ua.lab4.gles.engine.gl.RecordingGl
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /** The renderer's contract without a GPU: what it calls, when, and what it allocates. */
 class LightingRendererTest {

@@ -6,8 +6,8 @@ import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.CsvSource
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
-import ua.lab4.gles.engine.gl.RecordingGl
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /** The light point stays within the GL's GL_ALIASED_POINT_SIZE_RANGE, asked once per context, never in a frame. */
 class PointSizeRangeTest {

@@ -5,10 +5,10 @@ import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.gl.Gl
-import ua.lab4.gles.engine.gl.RecordingGl
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.scene.NineCubesScene
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /** A probe the camera has flown past (behind the eye) costs no uniform upload in a steady frame. */
 class ProbeBehindEyeTest {

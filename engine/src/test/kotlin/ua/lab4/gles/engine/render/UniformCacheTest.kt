@@ -4,7 +4,7 @@ import org.joml.Matrix4f
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Test
-import ua.lab4.gles.engine.gl.RecordingGl
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /** The cache sends each value once, NaN included (NaN != NaN must not mean "changed" every frame). */
 class UniformCacheTest {

@@ -5,10 +5,10 @@ import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import ua.lab4.gles.engine.gl.RecordingGl
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.LightingPreset
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.testing.RecordingGl
 
 /** Frames with the workbench in use (changed controls, a probe): still no allocation, no glGet, no idle uploads. */
 class WorkbenchFramesTest {

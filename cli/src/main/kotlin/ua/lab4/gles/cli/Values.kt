@@ -1,4 +1,4 @@
-package ua.lab4.gles.desktop.cli
+package ua.lab4.gles.cli
 
 import org.joml.Vector3f
 import org.joml.Vector3fc

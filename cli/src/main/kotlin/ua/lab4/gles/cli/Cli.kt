@@ -1,4 +1,4 @@
-package ua.lab4.gles.desktop.cli
+package ua.lab4.gles.cli
 
 import java.io.PrintStream
 import java.io.PrintWriter

@@ -1,23 +1,27 @@
-package ua.lab4.gles.engine.gl
+package ua.lab4.gles.engine.testing
 
 import java.nio.FloatBuffer
+import ua.lab4.gles.engine.gl.Gl
+import ua.lab4.gles.engine.gl.GlConstants
 
 /**
- * A [Gl] without a GPU for tests: hands out ids, reports success, and counts calls by name. [compileStatus],
- * [uniformLocation] and [nextError] let a test play a broken driver or shader; [pointSizeRange] is what
- * glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE) answers (a phone's 1..1024 unless a test sets another). Counting uses a preallocated map
- * of counters so it does not allocate per call after warm-up.
+ * The one [Gl] without a GPU for the tests of every module (engine, app, desktop): plays a working driver (ids
+ * from 1 up, shaders compile and link, `vPosition` at attribute 0, every uniform at location 1) and counts calls by
+ * name. A test plays a broken driver or shader with [compileStatus], [linkStatus], [uniformLocation] and
+ * [nextError] (what the next glGetError answers, once); [pointSizeRange] is what
+ * glGetFloatv(GL_ALIASED_POINT_SIZE_RANGE) answers (a phone's 1..1024 unless a test sets another). Counting uses a
+ * map of preallocated counters, so it does not allocate per call after the first call of each name.
  */
 @Suppress("TooManyFunctions")
-class RecordingGl : Gl {
-    val calls = HashMap<String, IntArray>()
-    var compileStatus = 1
-    var linkStatus = 1
-    var uniformLocation: (String) -> Int = { 1 }
-    var nextError = GlConstants.GL_NO_ERROR
-    var lastClearColor = FloatArray(4)
-    var frontFace = 0
-    var pointSizeRange = floatArrayOf(1f, 1024f)
+public class RecordingGl : Gl {
+    public val calls: MutableMap<String, IntArray> = HashMap()
+    public var compileStatus: Int = 1
+    public var linkStatus: Int = 1
+    public var uniformLocation: (String) -> Int = { 1 }
+    public var nextError: Int = GlConstants.GL_NO_ERROR
+    public val lastClearColor: FloatArray = FloatArray(4)
+    public var frontFace: Int = 0
+    public var pointSizeRange: FloatArray = floatArrayOf(1f, 1024f)
     private var ids = 0
 
     private fun rec(name: String) {
@@ -29,9 +33,9 @@ class RecordingGl : Gl {
         return ++ids
     }
 
-    fun count(name: String) = calls[name]?.get(0) ?: 0
-    fun reset() = calls.values.forEach { it[0] = 0 }
-    fun total(prefix: String) = calls.filterKeys { it.startsWith(prefix) }.values.sumOf { it[0] }
+    public fun count(name: String): Int = calls[name]?.get(0) ?: 0
+    public fun reset(): Unit = calls.values.forEach { it[0] = 0 }
+    public fun total(prefix: String): Int = calls.filterKeys { it.startsWith(prefix) }.values.sumOf { it[0] }
 
     override fun glGetError(): Int = nextError.also {
         nextError = GlConstants.GL_NO_ERROR

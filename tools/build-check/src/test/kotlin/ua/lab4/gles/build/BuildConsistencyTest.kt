@@ -1,4 +1,4 @@
-package ua.lab4.gles.app
+package ua.lab4.gles.build
 
 import java.io.File
 import java.util.Properties
@@ -12,11 +12,16 @@ import org.w3c.dom.Element
 
 /**
  * The Gradle files (for Android Studio, not run here) and the Maven build (run here) must agree on modules,
- * source folders, SDK levels, library versions and each module's libraries. Fails naming what differs.
+ * source folders, SDK levels, library versions and each module's libraries, modules included. Fails naming what
+ * differs. Maven-only modules live under tools/ (this check, Android Lint's runner) and have no Gradle twin.
  */
 class BuildConsistencyTest {
-    private val root = File(System.getProperty("lab4.rootDir") ?: "..").canonicalFile
+    private val root = File(System.getProperty("lab4.rootDir") ?: "../..").canonicalFile
     private val toml = Toml.parse(File(root, "gradle/libs.versions.toml").toPath())
+
+    /** The modules both builds have: the reactor's, less the Maven-only tools. */
+    private val modules = pom("pom.xml").child("modules")!!.children("module").map { it.textContent.trim() }
+        .filterNot { it.startsWith("tools/") }
 
     private fun pom(path: String): Element =
         DocumentBuilderFactory.newInstance().newDocumentBuilder().parse(File(root, path)).documentElement
@@ -35,8 +40,14 @@ class BuildConsistencyTest {
     private fun gradle(path: String) = File(root, path).readText()
 
     @Test
+    fun `the catalog is valid TOML`() {
+        // Gradle refuses a catalog with a duplicate key ("Invalid TOML catalog definition"), Android Studio with it
+        assertEquals(emptyList<String>(), toml.errors().map { it.toString() }, "gradle/libs.versions.toml")
+    }
+
+    @Test
     fun `the same modules in settings_gradle_kts and the Maven reactor`() {
-        val maven = pom("pom.xml").child("modules")!!.children("module").map { it.textContent.trim() }
+        val maven = modules
         val include = Regex("""include\(([^)]*)\)""").find(gradle("settings.gradle.kts"))!!.groupValues[1]
         val gradleModules = Regex("\"(:?[^\"]+)\"").findAll(include).map {
             it.groupValues[1].removePrefix(":")
@@ -63,7 +74,7 @@ class BuildConsistencyTest {
 
     @Test
     fun `both builds use the default source folders`() {
-        for (m in listOf("engine", "app", "desktop")) {
+        for (m in modules) {
             val build = pom("$m/pom.xml").child("build")!!
             assertEquals("src/main/kotlin", build.text("sourceDirectory"), "$m main sources")
             assertEquals("src/test/kotlin", build.text("testSourceDirectory"), "$m test sources")
@@ -74,10 +85,15 @@ class BuildConsistencyTest {
                 .map { it.textContent.trim().removePrefix("\${project.basedir}/") }
                 .filter { it.startsWith("src/") }
             assertEquals(
-                mavenExtra.toList(),
+                mavenExtra.filter { it != TEST_FIXTURES },
                 extra.toList(),
                 "$m: the extra source folders (the app's screens program) are the same in both builds"
             )
+            // Gradle's java-test-fixtures plugin reads src/testFixtures/kotlin; Maven adds the folder to the tests
+            // and publishes it as the test-jar the other modules use.
+            val fixtures = TEST_FIXTURES in mavenExtra
+            assertEquals(fixtures, gradle("$m/build.gradle.kts").contains("`java-test-fixtures`"), "$m test fixtures")
+            assertEquals(fixtures, build.descendants("goal").any { it.textContent.trim() == "test-jar" }, "$m test-jar")
             assertTrue(File(root, "$m/src/main/kotlin").isDirectory)
         }
         assertTrue(File(root, "app/src/main/AndroidManifest.xml").isFile, "AGP's default manifest location")
@@ -108,28 +124,20 @@ class BuildConsistencyTest {
             gradle("app/src/main/AndroidManifest.xml").contains("<uses-sdk"),
             "AGP rejects uses-sdk in the manifest"
         )
-        // What the Maven build put into the manifest it packaged (and Robolectric reads); Maven sets lab4.apkDir,
-        // under Gradle (Android Studio) there is no such manifest and this half is skipped.
-        val apkDir = System.getProperty("lab4.apkDir") ?: return
-        val merged = File(apkDir, "AndroidManifest.xml").readText()
-        assertTrue(merged.contains("package=\"${props["lab4.applicationId"]}\""), merged)
-        assertTrue(merged.contains("android:minSdkVersion=\"${props["lab4.minSdk"]}\""), merged)
-        assertTrue(merged.contains("android:targetSdkVersion=\"${props["lab4.targetSdk"]}\""), merged)
-        assertTrue(merged.contains("android:versionName=\"${props["lab4.versionName"]}\""), merged)
+        // That the APK Maven packages says the same is ApkIT's (app), which reads its manifest.
     }
 
     @Test
     fun `each module's libraries are the same in both builds`() {
         val libraries = toml.getTable("libraries")!!
         val aliasOf = libraries.keySet().associateBy { libraries.getString("$it.module")!! }
-        val implicit =
-            setOf("org.jetbrains.kotlin:kotlin-stdlib", "ua.lab4.gles:lab4-engine", "org.robolectric:android-all")
-        for (m in listOf("engine", "app", "desktop")) {
+        val implicit = setOf("org.jetbrains.kotlin:kotlin-stdlib", "org.robolectric:android-all")
+        for (m in modules) {
             val build = gradle("$m/build.gradle.kts")
             val deps = pom("$m/pom.xml").child("dependencies")!!.children("dependency")
             for (d in deps) {
                 val coordinates = "${d.text("groupId")}:${d.text("artifactId")}"
-                if (coordinates in implicit) continue
+                if (coordinates in implicit || d.text("groupId") == GROUP) continue
                 val alias = aliasOf[coordinates] ?: error("$m: $coordinates has no entry in libs.versions.toml")
                 val accessor = "libs." + alias.replace('-', '.')
                 assertTrue(
@@ -137,18 +145,34 @@ class BuildConsistencyTest {
                     "$m/build.gradle.kts lacks $accessor ($coordinates)"
                 )
             }
-            val usesEngine = deps.any { it.text("artifactId") == "lab4-engine" }
-            assertEquals(
-                usesEngine,
-                build.contains("project(\":engine\")"),
-                "$m depends on the engine in one build only"
-            )
+            assertEquals(mavenModuleDeps(deps), gradleModuleDeps(build), "$m: its dependencies on other modules")
         }
     }
 
+    /** `engine`, `cli (test)`, `engine (test fixtures)`: the modules a pom depends on, and how. */
+    private fun mavenModuleDeps(deps: List<Element>): Set<String> = deps.filter { it.text("groupId") == GROUP }.map {
+        val module = it.text("artifactId")!!.removePrefix("lab4-")
+        when {
+            it.text("type") == "test-jar" -> "$module (test fixtures)"
+            it.text("scope") == "test" -> "$module (test)"
+            else -> module
+        }
+    }.toSet()
+
+    /** The same, read from a build.gradle.kts: `implementation(project(":x"))`, `testImplementation(...)`. */
+    private fun gradleModuleDeps(build: String): Set<String> =
+        Regex("""(\w+)\((testFixtures\()?project\(":([a-z]+)"\)""").findAll(build).map {
+            val (configuration, fixtures, module) = it.destructured
+            when {
+                fixtures.isNotEmpty() -> "$module (test fixtures)"
+                configuration.startsWith("test") -> "$module (test)"
+                else -> module
+            }
+        }.toSet()
+
     @Test
     fun `JVM modules target Java 17 without a toolchain, which Android Studio's JBR 21 could not resolve`() {
-        for (m in listOf("engine", "desktop")) {
+        for (m in modules - "app") {
             val build = gradle("$m/build.gradle.kts")
             assertFalse(build.contains("jvmToolchain("), "$m/build.gradle.kts: no jvmToolchain (no resolver in Studio)")
             assertTrue(build.contains("sourceCompatibility = JavaVersion.VERSION_17"), "$m: sourceCompatibility 17")
@@ -217,6 +241,11 @@ class BuildConsistencyTest {
         val agp = version(toml.getString("versions.agp")!!)
         val lint = pom("tools/android-lint/pom.xml").child("properties")!!.text("android.lint.version")!!
         assertEquals(listOf(agp[0] + 23) + agp.drop(1), version(lint), "tools/android-lint/pom.xml lint $lint")
+    }
+
+    private companion object {
+        const val GROUP = "ua.lab4.gles"
+        const val TEST_FIXTURES = "src/testFixtures/kotlin"
     }
 
     private fun version(v: String): List<Int> = v.split('.').map { it.toInt() }
