@@ -1,21 +1,8 @@
 // cli: the tools' one command-line convention on picocli, with the value types their options share.
-// Maven twin: cli/pom.xml. Java 17 bytecode without a toolchain (see engine/build.gradle.kts).
-import org.jetbrains.kotlin.gradle.dsl.JvmTarget
-
+// Maven twin: cli/pom.xml. Java 17 and JUnit 5: the root build.gradle.kts.
 plugins {
     `java-library`
     alias(libs.plugins.kotlin.jvm)
-}
-
-java {
-    sourceCompatibility = JavaVersion.VERSION_17
-    targetCompatibility = JavaVersion.VERSION_17
-}
-
-kotlin {
-    compilerOptions {
-        jvmTarget.set(JvmTarget.JVM_17)
-    }
 }
 
 dependencies {
@@ -24,8 +11,4 @@ dependencies {
     testImplementation(platform(libs.junit.bom))
     testImplementation(libs.junit.jupiter)
     testRuntimeOnly(libs.junit.platform.launcher)
-}
-
-tasks.test {
-    useJUnitPlatform()
 }

@@ -1,21 +1,8 @@
 // desktop: LWJGL backend (headless EGL on Mesa, GLFW window). Maven twin: desktop/pom.xml.
-// Java 17 bytecode without a toolchain (see engine/build.gradle.kts).
-import org.jetbrains.kotlin.gradle.dsl.JvmTarget
-
+// Java 17 and JUnit 5: the root build.gradle.kts.
 plugins {
     alias(libs.plugins.kotlin.jvm)
     application
-}
-
-java {
-    sourceCompatibility = JavaVersion.VERSION_17
-    targetCompatibility = JavaVersion.VERSION_17
-}
-
-kotlin {
-    compilerOptions {
-        jvmTarget.set(JvmTarget.JVM_17)
-    }
 }
 
 // LWJGL's native libraries for the machine Gradle runs on (the same choice as desktop/pom.xml's profiles).
@@ -53,7 +40,6 @@ application {
 }
 
 tasks.test {
-    useJUnitPlatform()
     // *IT classes need the APKs or a virtual display: Maven's failsafe runs them (./lab4 test), Gradle does not.
     exclude("**/*IT.class")
     environment("LIBGL_ALWAYS_SOFTWARE", "1")

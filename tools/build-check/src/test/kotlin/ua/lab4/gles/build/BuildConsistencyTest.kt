@@ -172,12 +172,19 @@ class BuildConsistencyTest {
 
     @Test
     fun `JVM modules target Java 17 without a toolchain, which Android Studio's JBR 21 could not resolve`() {
+        // The root build.gradle.kts sets them once for every module with the Kotlin JVM plugin.
+        val conventions = gradle("build.gradle.kts").substringAfter("plugins.withId(\"org.jetbrains.kotlin.jvm\")")
+        assertTrue(conventions.contains("sourceCompatibility = JavaVersion.VERSION_17"), "sourceCompatibility 17")
+        assertTrue(conventions.contains("targetCompatibility = JavaVersion.VERSION_17"), "targetCompatibility 17")
+        assertTrue(conventions.contains("jvmTarget.set(JvmTarget.JVM_17)"), "Kotlin jvmTarget 17")
+        assertTrue(conventions.contains("useJUnitPlatform()"), "JUnit 5 tests")
         for (m in modules - "app") {
             val build = gradle("$m/build.gradle.kts")
+            assertTrue(build.contains("alias(libs.plugins.kotlin.jvm)"), "$m: a Kotlin JVM module gets the conventions")
+        }
+        for (m in modules + "") {
+            val build = gradle("$m/build.gradle.kts".removePrefix("/"))
             assertFalse(build.contains("jvmToolchain("), "$m/build.gradle.kts: no jvmToolchain (no resolver in Studio)")
-            assertTrue(build.contains("sourceCompatibility = JavaVersion.VERSION_17"), "$m: sourceCompatibility 17")
-            assertTrue(build.contains("targetCompatibility = JavaVersion.VERSION_17"), "$m: targetCompatibility 17")
-            assertTrue(build.contains("jvmTarget.set(JvmTarget.JVM_17)"), "$m: Kotlin jvmTarget 17")
         }
         assertEquals("17", pom("pom.xml").child("properties")!!.text("kotlin.compiler.jvmTarget"), "Maven jvmTarget")
         val props = Properties().apply { File(root, "gradle.properties").reader().use(::load) }
