@@ -12,7 +12,7 @@ import org.joml.Vector3fc
  * in portrait, [landscapeElevation] in landscape (a steeper look in portrait makes a flat quad taller on a tall
  * screen). Right-handed, y up, degrees. GL thread only.
  */
-public class FramedCamera(
+internal class FramedCamera(
     private val points: List<Vector3fc>,
     private val portraitElevation: Float,
     private val landscapeElevation: Float

@@ -4,4 +4,4 @@ package ua.lab4.gles.engine.gl
 public open class GlException(message: String) : RuntimeException(message)
 
 /** A shader file is missing, or did not compile or link ([ShaderProgram]); the message has the driver's log. */
-public class ShaderBuildException(message: String) : GlException(message)
+internal class ShaderBuildException(message: String) : GlException(message)

@@ -5,7 +5,7 @@ package ua.lab4.gles.engine.input
  * pointers down after the event (0 = all up or cancelled), whether it [adjusts] (height or pitch, [GestureRouter])
  * rather than drags, and the view's size. Mutable and reused by LightingLab: no allocation per touch.
  */
-public class TouchInput {
+internal class TouchInput {
     public var x: Float = 0f
     public var y: Float = 0f
     public var pointerCount: Int = 0

@@ -68,7 +68,7 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     public open fun frame(width: Int, height: Int, covered: CoveredEdges): Unit = camera.frame(width, height, covered)
 
     /** One touch sample ([TouchInput]) seen through [viewProjection]; returns true when something visible changed. */
-    public abstract fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean
+    internal abstract fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean
 
     /** Ends any gesture in progress (the mode changed): the next touch starts a new one and moves nothing by itself. */
     public abstract fun endGesture()
