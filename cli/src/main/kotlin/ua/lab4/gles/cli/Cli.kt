@@ -7,7 +7,7 @@ import kotlin.system.exitProcess
 import picocli.CommandLine
 
 /**
- * The desktop tools' one command-line convention, on picocli: `--help` (or `-h`) prints the usage to stdout and
+ * The tools' one command-line convention (the desktop tools and the app's phone-screen program), on picocli: `--help` (or `-h`) prints the usage to stdout and
  * exits 0; a bad argument (unknown option, missing or malformed value, a value out of range) prints ONE line to
  * stderr and exits 2 ([BAD_ARGUMENT]); otherwise the tool runs. A tool is a picocli `@Command` class that is a
  * [Tool]: picocli fills its `@Option` fields, [Tool.check] rejects what picocli cannot (ranges, combinations) with

@@ -3,7 +3,7 @@ package ua.lab4.gles.cli
 import org.joml.Vector3f
 import org.joml.Vector3fc
 
-// The value types the desktop tools' options share, each parsed in one place (picocli calls Size.parse and the
+// The value types the tools' options share, each parsed in one place (picocli calls Size.parse and the
 // others through Cli); a malformed value throws IllegalArgumentException with the expected form.
 
 /** A picture size in pixels, `WxH`, each side [MIN]..[MAX]. */
