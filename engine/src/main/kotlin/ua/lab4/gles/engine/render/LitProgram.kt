@@ -11,28 +11,13 @@ import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingVariant
 
 /**
- * lit.vert ([vertexShader], compiled once per context and shared by every variant) + phong.frag for one
- * [LightingVariant], with every uniform location cached at link time. Per frame it sends only what changed since
- * this program last drew ([UniformCache]: camera, light, coefficients, and per object its model matrix and surface
- * colour, the assignment's vColor uniform). No allocation per draw. GL thread only.
+ * A [CameraProgram] of lit.vert ([vertexShader], compiled once per context and shared by every variant) +
+ * phong.frag for one [LightingVariant], with every uniform location cached at link time. Per frame it sends only
+ * what changed since this program last drew ([UniformCache]: camera, light, coefficients, and per object its model
+ * matrix and surface colour, the assignment's vColor uniform). No allocation per draw. GL thread only.
  */
-internal class LitProgram(
-    private val gl: Gl,
-    val variant: LightingVariant,
-    highPrecision: Boolean,
-    vertexShader: CompiledShader
-) : AutoCloseable {
-    private val program = ShaderProgram(
-        gl,
-        vertexShader,
-        ShaderSource.load("phong.frag", variant.defines(highPrecision)),
-        VertexLayout.ATTRIBUTES,
-        uniformNames(variant)
-    )
-    private val uniforms = UniformCache(gl)
-    private val model = program.uniform("uModelMatrix")
-    private val view = program.uniform("uViewMatrix")
-    private val projection = program.uniform("uProjMatrix")
+internal class LitProgram(gl: Gl, val variant: LightingVariant, highPrecision: Boolean, vertexShader: CompiledShader) :
+    CameraProgram(gl, link(gl, variant, highPrecision, vertexShader)) {
     private val normalMatrix = program.uniform("uNormalMatrix")
     private val color = program.uniform("vColor")
     private val lightPos = program.uniform("vLightPos")
@@ -53,49 +38,43 @@ internal class LitProgram(
         light: Vector3fc,
         eye: Vector3fc
     ) {
-        program.use()
-        uniforms.matrix4(view, viewMatrix, VIEW)
-        uniforms.matrix4(projection, projectionMatrix, PROJECTION)
-        uniforms.vector3(lightPos, light, LIGHT)
-        uniforms.vector3(lightColor, lighting.lightColor, LIGHT_COLOR)
-        uniforms.vector3(ambientColor, lighting.ambientColor, AMBIENT_COLOR)
-        uniforms.scalar(ka, lighting.ka, KA)
-        if (variant.diffuse) uniforms.scalar(kd, lighting.kd, KD)
+        useCamera(viewMatrix, projectionMatrix)
+        uniforms.vector3(lightPos, light, Vec3Slot.LIGHT.ordinal)
+        uniforms.vector3(lightColor, lighting.lightColor, Vec3Slot.LIGHT_COLOR.ordinal)
+        uniforms.vector3(ambientColor, lighting.ambientColor, Vec3Slot.AMBIENT_COLOR.ordinal)
+        uniforms.scalar(ka, lighting.ka, FloatSlot.KA.ordinal)
+        if (variant.diffuse) uniforms.scalar(kd, lighting.kd, FloatSlot.KD.ordinal)
         if (variant.specular) {
-            uniforms.vector3(eyePos, eye, EYE)
-            uniforms.scalar(ks, lighting.ks, KS)
-            uniforms.scalar(shininess, lighting.shininess, SHININESS)
+            uniforms.vector3(eyePos, eye, Vec3Slot.EYE.ordinal)
+            uniforms.scalar(ks, lighting.ks, FloatSlot.KS.ordinal)
+            uniforms.scalar(shininess, lighting.shininess, FloatSlot.SHININESS.ordinal)
         }
-        if (variant.attenuated) uniforms.scalar(attenuation, lighting.attenuation, ATTENUATION)
+        if (variant.attenuated) uniforms.scalar(attenuation, lighting.attenuation, FloatSlot.ATTENUATION.ordinal)
     }
 
     /** Sets one object's model matrix (and its normal matrix) and its colour, each only if it changed. */
     fun setObject(modelMatrix: Matrix4fc, surfaceColor: Vector3fc) {
         uniforms.model(model, normalMatrix, modelMatrix, MODEL)
-        uniforms.vector3(color, surfaceColor, SURFACE_COLOR)
+        uniforms.vector3(color, surfaceColor, Vec3Slot.SURFACE_COLOR.ordinal)
     }
 
-    override fun close() = program.close()
+    /** [UniformCache] slots per kind: a value's slot is its ordinal (the mat4 ones are [CameraProgram]'s). */
+    private enum class Vec3Slot { LIGHT, LIGHT_COLOR, AMBIENT_COLOR, EYE, SURFACE_COLOR }
+    private enum class FloatSlot { KA, KD, KS, SHININESS, ATTENUATION }
 
     private companion object {
-        // UniformCache slots, per kind.
-        const val VIEW = 0
-        const val PROJECTION = 1
-        const val MODEL = 2
-        const val LIGHT = 0
-        const val LIGHT_COLOR = 1
-        const val AMBIENT_COLOR = 2
-        const val EYE = 3
-        const val SURFACE_COLOR = 4
-        const val KA = 0
-        const val KD = 1
-        const val KS = 2
-        const val SHININESS = 3
-        const val ATTENUATION = 4
+        /** The shared [vertex] shader + phong.frag for [variant], with every uniform this class sets. */
+        fun link(gl: Gl, variant: LightingVariant, highPrecision: Boolean, vertex: CompiledShader) = ShaderProgram(
+            gl,
+            vertex,
+            ShaderSource.load("phong.frag", variant.defines(highPrecision)),
+            VertexLayout.ATTRIBUTES,
+            uniformNames(variant)
+        )
 
         fun uniformNames(variant: LightingVariant) = buildList {
-            addAll(listOf("uModelMatrix", "uViewMatrix", "uProjMatrix", "uNormalMatrix"))
-            addAll(listOf("vColor", "vLightPos", "vLightColor", "vAmbientColor", "uKa"))
+            addAll(CAMERA_UNIFORMS)
+            addAll(listOf("uNormalMatrix", "vColor", "vLightPos", "vLightColor", "vAmbientColor", "uKa"))
             if (variant.diffuse) add("uKd")
             if (variant.specular) addAll(listOf("vEyePos", "uKs", "uShininess"))
             if (variant.attenuated) add("uAttenuation")

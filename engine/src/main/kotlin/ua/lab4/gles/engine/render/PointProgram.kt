@@ -27,19 +27,7 @@ import ua.lab4.gles.engine.gl.ShaderSource
  * radius, so the probed pixel always shows the lit surface. Uniforms are sent only when they change
  * ([UniformCache]); no allocation per frame. GL thread only.
  */
-internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoCloseable {
-    private val program = ShaderProgram(
-        gl,
-        ShaderSource.load("point.vert"),
-        ShaderSource.load("point.frag"),
-        mapOf("vPosition" to VertexLayout.POSITION_LOCATION, "vMarker" to VertexLayout.NORMAL_LOCATION),
-        listOf("uModelMatrix", "uViewMatrix", "uProjMatrix", "uPointSize", "vColor", "uHole") +
-            listOf("uPull", "uLineTop", "uTopWidth")
-    )
-    private val uniforms = UniformCache(gl)
-    private val model = program.uniform("uModelMatrix")
-    private val view = program.uniform("uViewMatrix")
-    private val projection = program.uniform("uProjMatrix")
+internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link(gl)) {
     private val color = program.uniform("vColor")
     private val hole = program.uniform("uHole")
     private val pull = program.uniform("uPull")
@@ -65,11 +53,9 @@ internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoClosea
      * bottom-left, as gl_FragCoord) is kept clear when [keepClear], else nothing is.
      */
     fun begin(viewMatrix: Matrix4fc, projectionMatrix: Matrix4fc, keepClear: Boolean, holeX: Float, holeY: Float) {
-        program.use()
-        uniforms.matrix4(view, viewMatrix, VIEW)
-        uniforms.matrix4(projection, projectionMatrix, PROJECTION)
+        useCamera(viewMatrix, projectionMatrix)
         if (keepClear) holeValue.set(holeX, holeY, holePixels) else holeValue.set(0f)
-        uniforms.vector3(hole, holeValue, HOLE)
+        uniforms.vector3(hole, holeValue, Vec3Slot.HOLE.ordinal)
         marker.bind()
     }
 
@@ -90,12 +76,13 @@ internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoClosea
         val turn = if (dx * dx + dz * dz > MIN_HEIGHT * MIN_HEIGHT) atan2(dx, dz) else 0f
         transform.translation(position.x(), SURFACE_LIFT, position.z()).rotateY(turn).scale(width, height, 1f)
         uniforms.matrix4(model, transform, MODEL)
-        uniforms.vector3(color, lightColor, COLOR)
-        uniforms.scalar(pull, pullFraction(footY / footDistance, pixelWorld), PULL)
+        uniforms.vector3(color, lightColor, Vec3Slot.COLOR.ordinal)
+        uniforms.scalar(pull, pullFraction(footY / footDistance, pixelWorld), FloatSlot.PULL.ordinal)
         val gap = LINE_GAP * lightRadiusPixels * pixelWorld * topDistance
-        uniforms.scalar(lineTop, (1f - gap / height).coerceIn(0f, 1f), LINE_TOP)
+        uniforms.scalar(lineTop, (1f - gap / height).coerceIn(0f, 1f), FloatSlot.LINE_TOP.ordinal)
         val ratio = topDistance / footDistance
-        uniforms.scalar(topWidth, if (ratio.isFinite()) ratio.coerceIn(0f, MAX_TOP_WIDTH) else 1f, TOP_WIDTH)
+        val topScale = if (ratio.isFinite()) ratio.coerceIn(0f, MAX_TOP_WIDTH) else 1f
+        uniforms.scalar(topWidth, topScale, FloatSlot.TOP_WIDTH.ordinal)
         marker.drawBound(GlConstants.GL_TRIANGLES, 0, RIBBON_VERTICES)
         marker.drawBound(GlConstants.GL_POINTS, RIBBON_VERTICES, 2)
     }
@@ -120,14 +107,18 @@ internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoClosea
         turn.rotationTo(0f, 1f, 0f, direction.x().toFloat(), direction.y().toFloat(), direction.z().toFloat())
         transform.translation(origin).rotate(turn).scale(length)
         uniforms.matrix4(model, transform, MODEL)
-        uniforms.vector3(color, arrowColor, COLOR)
+        uniforms.vector3(color, arrowColor, Vec3Slot.COLOR.ordinal)
         marker.drawBound(GlConstants.GL_TRIANGLES, ARROW_FIRST, ARROW_VERTICES)
     }
 
     override fun close() {
         marker.close()
-        program.close()
+        super.close()
     }
+
+    /** [UniformCache] slots per kind: a value's slot is its ordinal (the mat4 ones are [CameraProgram]'s). */
+    private enum class Vec3Slot { COLOR, HOLE }
+    private enum class FloatSlot { PULL, LINE_TOP, TOP_WIDTH }
 
     companion object {
         /** The guide starts this far above y = 0, so it does not z-fight with the surface. */
@@ -135,14 +126,6 @@ internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoClosea
         private const val MIN_HEIGHT = 1e-4f
         private const val HOLE_PER_POINT = 0.25f
         private const val MIN_HOLE_PIXELS = 4f
-        private const val VIEW = 0
-        private const val PROJECTION = 1
-        private const val MODEL = 2
-        private const val COLOR = 3
-        private const val HOLE = 4
-        private const val PULL = 5
-        private const val LINE_TOP = 6
-        private const val TOP_WIDTH = 7
         private const val MAX_TOP_WIDTH = 100f
 
         /** The ribbon stops this part of the light's radius below its centre. */
@@ -161,6 +144,15 @@ internal class PointProgram(private val gl: Gl, pointPixels: Float) : AutoClosea
         private const val HEAD = 0.085f
         private const val ARROW_FIRST = RIBBON_VERTICES + 2
         private const val ARROW_VERTICES = 18
+
+        /** point.vert + point.frag, with every uniform this class sets. */
+        private fun link(gl: Gl) = ShaderProgram(
+            gl,
+            ShaderSource.load("point.vert"),
+            ShaderSource.load("point.frag"),
+            mapOf("vPosition" to VertexLayout.POSITION_LOCATION, "vMarker" to VertexLayout.NORMAL_LOCATION),
+            CAMERA_UNIFORMS + listOf("uPointSize", "vColor", "uHole", "uPull", "uLineTop", "uTopWidth")
+        )
 
         /**
          * Position + (shade, isPoint, size): the line's ribbon (two clockwise triangles seen from +z, which the
