@@ -21,33 +21,23 @@ public class CheckedGl(private val gl: Gl) : Gl {
         checked("glGetFloatv") { gl.glGetFloatv(pname, params, offset) }
 
     override fun glCreateShader(type: Int): Int = checked("glCreateShader") { gl.glCreateShader(type) }
-    override fun glShaderSource(
-        shader: Int,
-        source: String
-    ): Unit = checked("glShaderSource") { gl.glShaderSource(shader, source) }
+    override fun glShaderSource(shader: Int, source: String): Unit =
+        checked("glShaderSource") { gl.glShaderSource(shader, source) }
     override fun glCompileShader(shader: Int): Unit = checked("glCompileShader") { gl.glCompileShader(shader) }
-    override fun glGetShaderi(
-        shader: Int,
-        pname: Int
-    ): Int = checked("glGetShaderiv") { gl.glGetShaderi(shader, pname) }
-    override fun glGetShaderInfoLog(
-        shader: Int
-    ): String = checked("glGetShaderInfoLog") { gl.glGetShaderInfoLog(shader) }
+    override fun glGetShaderi(shader: Int, pname: Int): Int =
+        checked("glGetShaderiv") { gl.glGetShaderi(shader, pname) }
+    override fun glGetShaderInfoLog(shader: Int): String =
+        checked("glGetShaderInfoLog") { gl.glGetShaderInfoLog(shader) }
     override fun glDeleteShader(shader: Int): Unit = checked("glDeleteShader") { gl.glDeleteShader(shader) }
 
     override fun glCreateProgram(): Int = checked("glCreateProgram") { gl.glCreateProgram() }
-    override fun glAttachShader(
-        program: Int,
-        shader: Int
-    ): Unit = checked("glAttachShader") { gl.glAttachShader(program, shader) }
+    override fun glAttachShader(program: Int, shader: Int): Unit =
+        checked("glAttachShader") { gl.glAttachShader(program, shader) }
     override fun glLinkProgram(program: Int): Unit = checked("glLinkProgram") { gl.glLinkProgram(program) }
-    override fun glGetProgrami(
-        program: Int,
-        pname: Int
-    ): Int = checked("glGetProgramiv") { gl.glGetProgrami(program, pname) }
-    override fun glGetProgramInfoLog(
-        program: Int
-    ): String = checked("glGetProgramInfoLog") { gl.glGetProgramInfoLog(program) }
+    override fun glGetProgrami(program: Int, pname: Int): Int =
+        checked("glGetProgramiv") { gl.glGetProgrami(program, pname) }
+    override fun glGetProgramInfoLog(program: Int): String =
+        checked("glGetProgramInfoLog") { gl.glGetProgramInfoLog(program) }
     override fun glUseProgram(program: Int): Unit = checked("glUseProgram") { gl.glUseProgram(program) }
     override fun glDeleteProgram(program: Int): Unit = checked("glDeleteProgram") { gl.glDeleteProgram(program) }
     override fun glGetAttribLocation(program: Int, name: String): Int =
@@ -65,14 +55,11 @@ public class CheckedGl(private val gl: Gl) : Gl {
 
     override fun glGenVertexArray(): Int = checked("glGenVertexArrays") { gl.glGenVertexArray() }
     override fun glBindVertexArray(array: Int): Unit = checked("glBindVertexArray") { gl.glBindVertexArray(array) }
-    override fun glDeleteVertexArray(
-        array: Int
-    ): Unit = checked("glDeleteVertexArrays") { gl.glDeleteVertexArray(array) }
+    override fun glDeleteVertexArray(array: Int): Unit =
+        checked("glDeleteVertexArrays") { gl.glDeleteVertexArray(array) }
     override fun glGenBuffer(): Int = checked("glGenBuffers") { gl.glGenBuffer() }
-    override fun glBindBuffer(
-        target: Int,
-        buffer: Int
-    ): Unit = checked("glBindBuffer") { gl.glBindBuffer(target, buffer) }
+    override fun glBindBuffer(target: Int, buffer: Int): Unit =
+        checked("glBindBuffer") { gl.glBindBuffer(target, buffer) }
     override fun glBufferData(target: Int, data: FloatBuffer, usage: Int): Unit =
         checked("glBufferData") { gl.glBufferData(target, data, usage) }
     override fun glDeleteBuffer(buffer: Int): Unit = checked("glDeleteBuffers") { gl.glDeleteBuffer(buffer) }
