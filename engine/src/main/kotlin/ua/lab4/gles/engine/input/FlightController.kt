@@ -20,22 +20,14 @@ public class FlightController(
 ) {
     private val tracker = DragTracker()
 
-    /** One touch sample (see [LightDragController.touch]); returns true when the camera moved. */
-    @Suppress("LongParameterList")
-    public fun touch(
-        x: Float,
-        y: Float,
-        pointerCount: Int,
-        width: Int,
-        height: Int,
-        adjust: Boolean = pointerCount >= 2
-    ): Boolean {
-        if (tracker.update(x, y, pointerCount) != DragTracker.Step.MOVED) return false
-        val w = width.coerceAtLeast(1).toFloat()
-        val h = height.coerceAtLeast(1).toFloat()
+    /** One touch [sample]: it drags or, when it [TouchInput.adjusts], pitches; returns true when the camera moved. */
+    public fun touch(sample: TouchInput): Boolean {
+        if (tracker.update(sample.x, sample.y, sample.pointerCount) != DragTracker.Step.MOVED) return false
+        val w = sample.width.coerceAtLeast(1).toFloat()
+        val h = sample.height.coerceAtLeast(1).toFloat()
         val dx = tracker.dx
         val dy = tracker.dy
-        if (!adjust) {
+        if (!sample.adjusts) {
             camera.turn(dx / w * yawPerScreenWidth)
             camera.move(-dy / h * distancePerScreenHeight)
         } else {

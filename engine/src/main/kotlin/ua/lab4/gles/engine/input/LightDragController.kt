@@ -22,45 +22,42 @@ public class LightDragController(
     public val box: LightBox,
     private val heightPerScreen: Float = DEFAULT_HEIGHT_PER_SCREEN
 ) {
-    private val tracker = DragTracker()
-    private val ray = ScreenRay()
-    private val hit = Vector3f()
-    private val offset = Vector3f()
-    private val before = Vector3f()
-
     /** Whether [offset] is valid for the current one-finger drag. */
     private var anchored = false
+    private val tracker = DragTracker()
+    private val ray = ScreenRay()
+
+    /** Where the touch ray meets the light's horizontal plane (scratch, per sample). */
+    private val hit = Vector3f()
+
+    /** The light minus the finger's hit point, kept for a relative drag (a finger left over from two). */
+    private val offset = Vector3f()
+
+    /** The light before this sample, to tell whether it moved. */
+    private val before = Vector3f()
 
     init {
         box.clamp(light)
     }
 
     /**
-     * One touch sample: centroid ([x], [y]) in pixels (origin top-left) of the [pointerCount] fingers down after
-     * the event, for a [width] × [height] view seen through [viewProjection]; [adjust] = change the height rather
-     * than drag (default: two or more fingers). Returns true when the light moved.
+     * One touch [sample] on a view seen through [viewProjection]: it drags or, when it [TouchInput.adjusts], changes
+     * the height. Returns true when the light moved.
      */
-    @Suppress("LongParameterList", "ReturnCount")
-    public fun touch(
-        x: Float,
-        y: Float,
-        pointerCount: Int,
-        width: Int,
-        height: Int,
-        viewProjection: Matrix4fc,
-        adjust: Boolean = pointerCount >= 2
-    ): Boolean {
-        val step = tracker.update(x, y, pointerCount)
+    @Suppress("ReturnCount")
+    public fun touch(sample: TouchInput, viewProjection: Matrix4fc): Boolean {
+        val step = tracker.update(sample.x, sample.y, sample.pointerCount)
         if (step == DragTracker.Step.IGNORED || step == DragTracker.Step.ENDED) return false
         before.set(light)
-        if (!adjust) {
+        if (!sample.adjusts) {
             if (step == DragTracker.Step.STARTED) {
                 // A fresh touch puts the light under the finger; a finger left over from a two-finger gesture
                 // drags it relatively from where it is, anchored at the first sample that hits the plane.
                 anchored = tracker.previousPointers == 0
                 offset.zero()
             }
-            if (!ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit)) return false
+            val onPlane = with(sample) { ray.hitHorizontalPlane(viewProjection, x, y, width, height, light.y, hit) }
+            if (!onPlane) return false
             if (!anchored) {
                 offset.set(light).sub(hit)
                 anchored = true
@@ -68,7 +65,7 @@ public class LightDragController(
             }
             light.set(hit.x + offset.x, light.y, hit.z + offset.z)
         } else if (step == DragTracker.Step.MOVED) {
-            light.y -= tracker.dy / height.coerceAtLeast(1) * heightPerScreen
+            light.y -= tracker.dy / sample.height.coerceAtLeast(1) * heightPerScreen
         }
         box.clamp(light)
         return before != light

@@ -12,4 +12,16 @@ public class TouchInput {
     public var adjusts: Boolean = false
     public var width: Int = 1
     public var height: Int = 1
+
+    /** Sets every field at once; returns this. */
+    @Suppress("LongParameterList")
+    public fun set(x: Float, y: Float, pointerCount: Int, adjusts: Boolean, width: Int, height: Int): TouchInput {
+        this.x = x
+        this.y = y
+        this.pointerCount = pointerCount
+        this.adjusts = adjusts
+        this.width = width
+        this.height = height
+        return this
+    }
 }

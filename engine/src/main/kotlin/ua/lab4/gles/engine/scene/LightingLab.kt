@@ -130,12 +130,7 @@ public class LightingLab {
             scene.beginGesture()
             gestureOpen = true
         }
-        input.x = x
-        input.y = y
-        input.pointerCount = pointerCount
-        input.adjusts = router.adjusts(x, y, pointerCount, width, height)
-        input.width = width
-        input.height = height
+        input.set(x, y, pointerCount, router.adjusts(x, y, pointerCount, width, height), width, height)
         if (probing && !input.adjusts && pointerCount >= 1) {
             // The scene's drag tracker does not see this sample: end its gesture so that the finger count it
             // knows cannot be stale when adjusting resumes (2 -> 1 -> 2 fingers would otherwise jump).

@@ -19,9 +19,7 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
     override val drawsLight: Boolean get() = true
     override val near: Float get() = Projection.NEAR_FRAMED
 
-    override fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean = with(input) {
-        lightDrag.touch(x, y, pointerCount, width, height, viewProjection, adjusts)
-    }
+    override fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean = lightDrag.touch(input, viewProjection)
 
     override fun endGesture(): Unit = lightDrag.endGesture()
 

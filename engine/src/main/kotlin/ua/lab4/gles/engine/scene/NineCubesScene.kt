@@ -43,9 +43,8 @@ public class NineCubesScene : Scene(Mode.NINE_CUBES, Lighting.NINE_CUBES) {
         flightCamera.lookAt(eye, target)
     }
 
-    override fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean = with(input) {
-        flight.touch(x, y, pointerCount, width, height, adjusts).also { if (it) atStartView = false }
-    }
+    override fun touch(input: TouchInput, viewProjection: Matrix4fc): Boolean =
+        flight.touch(input).also { if (it) atStartView = false }
 
     override fun endGesture(): Unit = flight.endGesture()
 

@@ -62,3 +62,7 @@ class FlightControllerTest {
         assertEquals(Vector3f(0f, 0f, 10f), Vector3f(c.camera.eye))
     }
 }
+
+/** One sample as a scene passes it on; two or more fingers adjust (pitch), as [GestureRouter] decides off the strip. */
+private fun FlightController.touch(x: Float, y: Float, pointers: Int, width: Int, height: Int): Boolean =
+    touch(TouchInput().set(x, y, pointers, pointers >= 2, width, height))
