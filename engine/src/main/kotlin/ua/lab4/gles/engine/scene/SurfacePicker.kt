@@ -26,6 +26,7 @@ internal class SurfacePicker {
     private val localDirection = Vector3d()
     private val hitPoint = Vector3f()
     private val hitNormal = Vector3f()
+    private val triangle = MeshTriangle()
 
     /**
      * Places [scene]'s probe on the surface under ([x], [y]) of a [width] × [height] view seen through
@@ -52,8 +53,8 @@ internal class SurfacePicker {
             toObject.transformDirection(direction, localDirection)
             val v = obj.vertices
             var t = 0
-            while (t + TRIANGLE_FLOATS <= v.size) {
-                val d = intersect(v, t)
+            while (t + MeshTriangle.FLOATS <= v.size) {
+                val d = triangle.intersect(v, t)
                 if (d > 0.0 && d < best) {
                     best = d
                     bestObject = index
@@ -64,7 +65,7 @@ internal class SurfacePicker {
                     )
                     hitNormal.set(v[t + NORMAL], v[t + NORMAL + 1], v[t + NORMAL + 2])
                 }
-                t += TRIANGLE_FLOATS
+                t += MeshTriangle.FLOATS
             }
         }
         if (bestObject < 0) return false
@@ -74,45 +75,33 @@ internal class SurfacePicker {
 
     /** Ray parameter of the hit with the front face of the triangle at [o] in [v], or -1. */
     @Suppress("ReturnCount")
-    private fun intersect(v: FloatArray, o: Int): Double {
-        val nx = v[o + NORMAL].toDouble()
-        val ny = v[o + NORMAL + 1].toDouble()
-        val nz = v[o + NORMAL + 2].toDouble()
-        if (nx * localDirection.x + ny * localDirection.y + nz * localDirection.z >= 0.0) return -1.0 // culled
-        val ax = v[o].toDouble()
-        val ay = v[o + 1].toDouble()
-        val az = v[o + 2].toDouble()
-        val e1x = v[o + VERTEX] - ax
-        val e1y = v[o + VERTEX + 1] - ay
-        val e1z = v[o + VERTEX + 2] - az
-        val e2x = v[o + 2 * VERTEX] - ax
-        val e2y = v[o + 2 * VERTEX + 1] - ay
-        val e2z = v[o + 2 * VERTEX + 2] - az
+    private fun MeshTriangle.intersect(v: FloatArray, o: Int): Double {
         val dx = localDirection.x
         val dy = localDirection.y
         val dz = localDirection.z
-        val px = dy * e2z - dz * e2y
-        val py = dz * e2x - dx * e2z
-        val pz = dx * e2y - dy * e2x
-        val det = e1x * px + e1y * py + e1z * pz
+        readNormal(v, o)
+        if (normal.x * dx + normal.y * dy + normal.z * dz >= 0.0) return -1.0 // culled
+        readCorners(v, o)
+        val px = dy * e2.z - dz * e2.y
+        val py = dz * e2.x - dx * e2.z
+        val pz = dx * e2.y - dy * e2.x
+        val det = e1.x * px + e1.y * py + e1.z * pz
         if (abs(det) < DET_EPSILON) return -1.0
         val inv = 1.0 / det
-        val sx = localOrigin.x - ax
-        val sy = localOrigin.y - ay
-        val sz = localOrigin.z - az
+        val sx = localOrigin.x - a.x
+        val sy = localOrigin.y - a.y
+        val sz = localOrigin.z - a.z
         val u = (sx * px + sy * py + sz * pz) * inv
         if (u < 0.0 || u > 1.0) return -1.0
-        val qx = sy * e1z - sz * e1y
-        val qy = sz * e1x - sx * e1z
-        val qz = sx * e1y - sy * e1x
+        val qx = sy * e1.z - sz * e1.y
+        val qy = sz * e1.x - sx * e1.z
+        val qz = sx * e1.y - sy * e1.x
         val w = (dx * qx + dy * qy + dz * qz) * inv
         if (w < 0.0 || u + w > 1.0) return -1.0
-        return (e2x * qx + e2y * qy + e2z * qz) * inv
+        return (e2.x * qx + e2.y * qy + e2.z * qz) * inv
     }
 
     private companion object {
-        const val VERTEX = VertexLayout.FLOATS_PER_VERTEX
-        const val TRIANGLE_FLOATS = 3 * VERTEX
         const val NORMAL = VertexLayout.NORMAL_OFFSET_FLOATS
         const val DET_EPSILON = 1e-15
     }
