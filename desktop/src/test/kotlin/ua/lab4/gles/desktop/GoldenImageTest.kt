@@ -1,9 +1,6 @@
 package ua.lab4.gles.desktop
 
 import java.io.File
-import org.junit.jupiter.api.AfterAll
-import org.junit.jupiter.api.TestInstance
-import org.junit.jupiter.api.extension.ExtendWith
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.Arguments
 import org.junit.jupiter.params.provider.MethodSource
@@ -17,14 +14,7 @@ import ua.lab4.gles.engine.scene.Mode
  * A failure writes actual, expected and diff PNGs under target/render-test and names them.
  * After an intended change: `./lab4 test -Dlab4.updateGoldens=true` rewrites them — look at them before committing.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-@ExtendWith(NeedsHeadlessGl::class)
-class GoldenImageTest {
-    private val r = HeadlessRenderer(256, 512)
-
-    @AfterAll
-    fun close() = r.close()
-
+class GoldenImageTest : HeadlessRenderTest(HeadlessRenderer(256, 512)) {
     fun frames() = listOf(Mode.DIFFUSE to 0f, Mode.SPECULAR to 0f, Mode.PYRAMID to 0.2f, Mode.NINE_CUBES to 0f)
         .map { (m, t) -> Arguments.of(m, t) }
 

@@ -2,12 +2,9 @@ package ua.lab4.gles.desktop
 
 import org.joml.Vector3d
 import org.joml.Vector3f
-import org.junit.jupiter.api.AfterAll
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import org.junit.jupiter.api.TestInstance
-import org.junit.jupiter.api.extension.ExtendWith
 import ua.lab4.gles.desktop.gl.HeadlessRenderer
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.LightingModel
@@ -20,14 +17,7 @@ import ua.lab4.gles.engine.scene.PyramidScene
  * LightingModel's for its point, and the pixel the GPU drew there (with the arrows on) is that colour clamped, within
  * 2/255; the arrows never cover it. On the turning pyramid the probe follows its point.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-@ExtendWith(NeedsHeadlessGl::class)
-class ProbeRenderTest {
-    private val r = HeadlessRenderer(240, 480, highPrecision = true)
-
-    @AfterAll
-    fun close() = r.close()
-
+class ProbeRenderTest : HeadlessRenderTest(HeadlessRenderer(240, 480, highPrecision = true)) {
     private fun byte(x: Double) = LightingModel.toByte(x)
 
     /** Pixels showing an object, away from silhouettes and the light point, spread over the picture. */

@@ -1,8 +1,5 @@
 package ua.lab4.gles.desktop
 
-import org.junit.jupiter.api.AfterAll
-import org.junit.jupiter.api.TestInstance
-import org.junit.jupiter.api.extension.ExtendWith
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.MethodSource
 import ua.lab4.gles.desktop.gl.HeadlessRenderer
@@ -14,14 +11,7 @@ import ua.lab4.gles.engine.scene.Mode
  * - highp (HIGHP define): at most [HIGHP_TOLERANCE]/255 per channel, everywhere.
  * - as shipped (mediump colours; llvmpipe computes mediump in real FP16, like a phone): see [MEDIUMP_TOLERANCE].
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-@ExtendWith(NeedsHeadlessGl::class)
-class ReferenceRenderTest {
-    private val highp = HeadlessRenderer(256, 512, highPrecision = true)
-
-    @AfterAll
-    fun close() = highp.close()
-
+class ReferenceRenderTest : HeadlessRenderTest(HeadlessRenderer(256, 512, highPrecision = true)) {
     fun frames() = REFERENCE_FRAMES.map { (mode, t) -> org.junit.jupiter.params.provider.Arguments.of(mode, t) }
 
     private fun check(renderer: HeadlessRenderer, mode: Mode, t: Float, tolerance: Int, tag: String) =
@@ -30,7 +20,7 @@ class ReferenceRenderTest {
     @ParameterizedTest(name = "highp {0} t={1}")
     @MethodSource("frames")
     fun `highp matches the formulas within 2 of 255 on every pixel`(mode: Mode, t: Float) =
-        check(highp, mode, t, HIGHP_TOLERANCE, "highp")
+        check(r, mode, t, HIGHP_TOLERANCE, "highp")
 
     @ParameterizedTest(name = "mediump {0} t={1}")
     @MethodSource("frames")

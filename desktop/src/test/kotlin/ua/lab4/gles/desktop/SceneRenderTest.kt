@@ -2,12 +2,9 @@ package ua.lab4.gles.desktop
 
 import kotlin.math.hypot
 import org.joml.Vector3f
-import org.junit.jupiter.api.AfterAll
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import org.junit.jupiter.api.TestInstance
-import org.junit.jupiter.api.extension.ExtendWith
 import ua.lab4.gles.desktop.gl.HeadlessRenderer
 import ua.lab4.gles.desktop.gl.RgbaImage
 import ua.lab4.gles.engine.input.ScreenRay
@@ -17,14 +14,7 @@ import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.scene.NineCubesScene
 
 /** What each mode's picture must show, rendered headless on Mesa with the shipped shaders and CheckedGl. */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-@ExtendWith(NeedsHeadlessGl::class)
-class SceneRenderTest {
-    private val r = HeadlessRenderer(256, 512)
-
-    @AfterAll
-    fun close() = r.close()
-
+class SceneRenderTest : HeadlessRenderTest(HeadlessRenderer(256, 512)) {
     private fun project(p: Vector3f): FloatArray = FloatArray(2).also {
         assertTrue(ScreenRay().project(r.lab.viewProjection, p, r.width, r.height, it))
     }

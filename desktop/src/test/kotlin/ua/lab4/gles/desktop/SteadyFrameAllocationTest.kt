@@ -1,10 +1,7 @@
 package ua.lab4.gles.desktop
 
-import org.junit.jupiter.api.AfterAll
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
-import org.junit.jupiter.api.TestInstance
-import org.junit.jupiter.api.extension.ExtendWith
 import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.EnumSource
 import ua.lab4.gles.desktop.bench.FrameAllocation
@@ -16,14 +13,7 @@ import ua.lab4.gles.engine.scene.Mode
  * the bench calls it (the mode selected every frame, no checking decorator), measured by the bench's own
  * [FrameAllocation]. Every mode, with and without the vector probe: 0 bytes per steady frame.
  */
-@TestInstance(TestInstance.Lifecycle.PER_CLASS)
-@ExtendWith(NeedsHeadlessGl::class)
-class SteadyFrameAllocationTest {
-    private val r = HeadlessRenderer(270, 600, checked = false)
-
-    @AfterAll
-    fun close() = r.close()
-
+class SteadyFrameAllocationTest : HeadlessRenderTest(HeadlessRenderer(270, 600, checked = false)) {
     @ParameterizedTest
     @EnumSource(Mode::class)
     fun `a steady frame allocates nothing, with and without the probe`(mode: Mode) {
