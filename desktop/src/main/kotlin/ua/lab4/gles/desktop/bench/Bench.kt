@@ -13,7 +13,12 @@ import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /** What `./lab4 bench` measures: frames of [width] × [height] pixels, [frames] steady frames a figure, JSON to [out]. */
-data class BenchRequest(val width: Int = 1080, val height: Int = 2400, val frames: Int = 60, val out: File) {
+data class BenchRequest(
+    val width: Int = HeadlessRenderer.PHONE_WIDTH,
+    val height: Int = HeadlessRenderer.PHONE_HEIGHT,
+    val frames: Int = 60,
+    val out: File
+) {
     init {
         require(width > 0 && height > 0) { "the frame size must be positive, got ${width}x$height" }
         require(frames in MIN_FRAMES..MAX_FRAMES) {

@@ -5,6 +5,9 @@ import picocli.CommandLine.Command
 import picocli.CommandLine.Option
 import ua.lab4.gles.desktop.cli.Cli
 import ua.lab4.gles.desktop.cli.Size
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_HEIGHT
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_SIZE
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_WIDTH
 
 /** `./lab4 bench`'s command line (picocli, the [Cli] convention): parsed and checked into a [BenchRequest]. */
 @Command(
@@ -22,8 +25,8 @@ import ua.lab4.gles.desktop.cli.Size
     sortOptions = false
 )
 class BenchCommand : Cli.Tool {
-    @Option(names = ["--size"], paramLabel = "WxH", description = ["the frame size in pixels (default 1080x2400)"])
-    var size: Size = Size(1080, 2400)
+    @Option(names = ["--size"], paramLabel = "WxH", description = ["the frame size in pixels (default $PHONE_SIZE)"])
+    var size: Size = Size(PHONE_WIDTH, PHONE_HEIGHT)
 
     @Option(
         names = ["--frames"],

@@ -59,4 +59,13 @@ class HeadlessRenderer(
         target.close()
         context.close()
     }
+
+    companion object {
+        /** The frame `shots` and `bench` render unless asked otherwise: a 1080 × 2400 phone screen in portrait. */
+        const val PHONE_WIDTH = 1080
+        const val PHONE_HEIGHT = 2400
+
+        /** The same as `--size` takes it. */
+        const val PHONE_SIZE = "${PHONE_WIDTH}x$PHONE_HEIGHT"
+    }
 }

@@ -2,6 +2,7 @@ package ua.lab4.gles.desktop.shots
 
 import java.io.File
 import org.joml.Vector3fc
+import ua.lab4.gles.desktop.gl.HeadlessRenderer
 import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
@@ -15,8 +16,8 @@ import ua.lab4.gles.engine.scene.Mode
  */
 data class ShotRequest(
     val out: File = File("out/shots"),
-    val width: Int = 1080,
-    val height: Int = 2400,
+    val width: Int = HeadlessRenderer.PHONE_WIDTH,
+    val height: Int = HeadlessRenderer.PHONE_HEIGHT,
     /** Every dragged light placed here (world x, y, z) before rendering. */
     val light: Vector3fc? = null,
     /** The animation time of the pictures, seconds. */

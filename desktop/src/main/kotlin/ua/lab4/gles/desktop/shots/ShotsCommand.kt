@@ -8,6 +8,9 @@ import ua.lab4.gles.desktop.cli.Pixel
 import ua.lab4.gles.desktop.cli.Rgb
 import ua.lab4.gles.desktop.cli.Size
 import ua.lab4.gles.desktop.cli.Xyz
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_HEIGHT
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_SIZE
+import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_WIDTH
 import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.LightingPreset
 import ua.lab4.gles.engine.scene.Mode
@@ -29,8 +32,8 @@ class ShotsCommand : Cli.Tool {
     @Option(names = ["--out"], paramLabel = "DIR", description = ["the folder of the pictures (default out/shots)"])
     var out: File = File("out/shots")
 
-    @Option(names = ["--size"], paramLabel = "WxH", description = ["the picture size in pixels (default 1080x2400)"])
-    var size: Size = Size(1080, 2400)
+    @Option(names = ["--size"], paramLabel = "WxH", description = ["the picture size in pixels (default $PHONE_SIZE)"])
+    var size: Size = Size(PHONE_WIDTH, PHONE_HEIGHT)
 
     @Option(names = ["--light"], paramLabel = "x,y,z", description = ["every dragged light placed at this point"])
     var light: Xyz? = null
