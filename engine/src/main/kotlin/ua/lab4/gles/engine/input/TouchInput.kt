@@ -1,9 +1,10 @@
 package ua.lab4.gles.engine.input
 
 /**
- * One touch sample as the scenes get it: the centroid ([x], [y], pixels, origin top-left) of the [pointerCount]
- * pointers down after the event (0 = all up or cancelled), whether it [adjusts] (height or pitch, [GestureRouter])
- * rather than drags, and the view's size. Mutable and reused by LightingLab: no allocation per touch.
+ * One touch sample as the scenes and their controllers ([LightDragController], [FlightController]) get it: the
+ * centroid ([x], [y], pixels, origin top-left) of the [pointerCount] pointers down after the event (0 = all up or
+ * cancelled), whether it [adjusts] (height or pitch, [GestureRouter]) rather than drags, and the view's size.
+ * Mutable and reused by LightingLab: no allocation per touch.
  */
 public class TouchInput {
     public var x: Float = 0f
