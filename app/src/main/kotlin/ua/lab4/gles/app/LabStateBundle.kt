@@ -1,8 +1,10 @@
 package ua.lab4.gles.app
 
 import android.os.Bundle
+import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.scene.LabSnapshot
 import ua.lab4.gles.engine.scene.LabSnapshotCodec
+import ua.lab4.gles.engine.scene.LightingLab
 
 /**
  * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch) and the animation time (Double
@@ -26,6 +28,14 @@ object LabStateBundle {
             }
         )
         bundle.putDouble(TIME, animationSeconds)
+    }
+
+    /** A new lab in the state saved in [bundle], with [clock] at its saved time; a fresh lab when nothing was saved. */
+    fun restoreLab(bundle: Bundle?, clock: AnimationClock): LightingLab = LightingLab().apply {
+        read(bundle)?.let { (snapshot, seconds) ->
+            restore(snapshot)
+            clock.restore(seconds)
+        }
     }
 
     /** The saved snapshot, or null when [bundle] holds none (or an unknown mode). */

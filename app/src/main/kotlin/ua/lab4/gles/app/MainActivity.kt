@@ -1,35 +1,29 @@
 package ua.lab4.gles.app
 
 import android.app.Activity
-import android.app.ActivityManager
-import android.content.pm.ApplicationInfo
-import android.os.Build
 import android.os.Bundle
 import android.view.Menu
 import android.view.MenuItem
 import ua.lab4.gles.R
-import ua.lab4.gles.app.gl.AndroidGl
 import ua.lab4.gles.app.gl.ConfigSizes
 import ua.lab4.gles.app.gl.GlEvents
+import ua.lab4.gles.app.gl.GlStartup
 import ua.lab4.gles.app.gl.LabSurfaceView
-import ua.lab4.gles.app.screen.HeightControl
-import ua.lab4.gles.app.screen.HintPresenter
 import ua.lab4.gles.app.screen.ModeUi
 import ua.lab4.gles.app.screen.ScreenLayout
+import ua.lab4.gles.app.screen.StageController
 import ua.lab4.gles.app.screen.StageLayout
 import ua.lab4.gles.app.workbench.WorkbenchController
-import ua.lab4.gles.engine.gl.CheckedGl
-import ua.lab4.gles.engine.render.LightPoint
-import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.AnimationClock
-import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /**
- * Lab4_GLES: four lighting modes over a GL view, a hint and the workbench. No GL code here: onCreate puts the
- * screen together ([ScreenLayout], [StageLayout]), the rest forwards lifecycle, the menu, Back and saved state;
- * what the hint says is [HintPresenter]'s, the mode and the workbench's state are [WorkbenchController]'s. UI thread only.
+ * Lab4_GLES: four lighting modes over a GL view, a hint and the workbench. No GL code here. onCreate puts the screen
+ * together: the frame ([ScreenLayout]), the ES 3 check and the GL view ([GlStartup]), the lab restored
+ * ([LabStateBundle]), the stage over the GL view ([StageController]). The rest is the activity's own: lifecycle
+ * (the clock and the GL view), the menu and the title, Back, saved state; what the GL view reports goes on to the
+ * stage. UI thread only.
  */
 class MainActivity :
     Activity(),
@@ -41,110 +35,46 @@ class MainActivity :
     lateinit var screen: ScreenLayout
         private set
 
-    /** The GL view, or null on a device without OpenGL ES 3 (as are the three below). */
+    /** The GL view, or null on a device without OpenGL ES 3 (as is [controller]). */
     var glView: LabSurfaceView? = null
         private set
 
+    /** The stage over the GL view: workbench, height control, hint, panel. */
+    private var controller: StageController? = null
+
+    /** The options menu once created (the mode and the probe switch show as checked items). */
+    private var menu: Menu? = null
+
     /** The workbench: mode, probe switch, controls, panel. */
-    var workbench: WorkbenchController? = null
-        private set
+    val workbench: WorkbenchController? get() = controller?.workbench
 
     /** The GL view with the height control, the hint and the panel over it. */
-    var stage: StageLayout? = null
-        private set
+    val stage: StageLayout? get() = controller?.layout
 
-    /** Keeps the hint and the height control's value current. */
-    private var hints: HintPresenter? = null
-    private var modeMenu: Menu? = null
-
-    /** Android 13+: Back closes the open panel first. */
-    private val back by lazy { PanelBackCallback(this) { showPanel(false) } }
+    /** Whether the workbench panel is open (saved across rotation). */
+    val panelOpen: Boolean get() = controller?.panelOpen == true
 
     override fun onCreate(savedInstanceState: Bundle?) {
         super.onCreate(savedInstanceState)
         screen = ScreenLayout(this).also { setContentView(it.root) }
         setActionBar(screen.toolbar)
-        if (!supportsGles3()) return screen.showMessage(getString(R.string.no_gles3))
-        val lab = restoreLab(savedInstanceState)
-        val view = createGlView(lab).also { glView = it }
-        val bench = WorkbenchController(this, lab, view, view.probeReadout, ::onWorkbenchChanged)
-        val control = HeightControl(this, view)
-        val stage = StageLayout(this, view, control, screen.hint, bench.panel, view::cover, ::onWorkbenchChanged)
-        workbench = bench
-        this.stage = stage.also(screen::show)
-        hints = HintPresenter(this, screen.hint, stage, control, bench)
-        showPanel(savedInstanceState?.getBoolean(PANEL_OPEN, false) ?: false)
+        if (!GlStartup.hasEs3(this)) return screen.showMessage(getString(R.string.no_gles3))
+        val lab = LabStateBundle.restoreLab(savedInstanceState, clock)
+        val view = GlStartup.createView(this, lab, clock, events = this).also { glView = it }
+        val stage = StageController(this, screen, lab, view, onChanged = ::updateMenu).also { controller = it }
+        stage.panelOpen = savedInstanceState?.getBoolean(PANEL_OPEN, false) ?: false
         showMode(lab.mode)
     }
 
-    /** Whether the workbench panel is open (saved across rotation). */
-    val panelOpen: Boolean get() = stage?.panelOpen == true
-
-    /** The mode shown. */
-    val mode: Mode get() = workbench?.mode ?: Mode.DIFFUSE
-
     /** Opens or closes the workbench panel. */
-    fun togglePanel() = showPanel(!panelOpen)
-
-    private fun showPanel(open: Boolean) {
-        stage?.panelOpen = open
-        if (Build.VERSION.SDK_INT >= Build.VERSION_CODES.TIRAMISU) back.follow(open)
-        onWorkbenchChanged()
+    fun togglePanel() {
+        controller?.let { it.panelOpen = !it.panelOpen }
     }
 
     @Deprecated("Android 13+ uses PanelBackCallback; this serves 28-32 and 33+ without predictive back")
     override fun onBackPressed() {
         @Suppress("DEPRECATION")
-        if (panelOpen) showPanel(false) else super.onBackPressed()
-    }
-
-    private fun supportsGles3(): Boolean {
-        val manager = getSystemService(ACTIVITY_SERVICE) as ActivityManager?
-        return (manager?.deviceConfigurationInfo?.reqGlEsVersion ?: 0) >= GLES3_VERSION
-    }
-
-    private fun restoreLab(savedInstanceState: Bundle?): LightingLab = LightingLab().apply {
-        LabStateBundle.read(savedInstanceState)?.let { (snapshot, seconds) ->
-            restore(snapshot)
-            clock.restore(seconds)
-        }
-    }
-
-    private fun createGlView(lab: LightingLab): LabSurfaceView {
-        val debuggable = applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
-        val gl = if (debuggable) CheckedGl(AndroidGl()) else AndroidGl()
-        val pointPixels = LightPoint.pixels(resources.displayMetrics.density)
-        return LabSurfaceView(this, LightingRenderer(gl, lab, lightPointPixels = pointPixels), clock, this)
-    }
-
-    private fun showMode(newMode: Mode) {
-        val ui = ModeUi.of(newMode)
-        title = getString(ui.title)
-        hints?.showMode(newMode)
-        workbench?.showMode(newMode)
-        modeMenu?.findItem(ui.menuId)?.isChecked = true
-    }
-
-    /** The hint and the menu's probe item follow the workbench, the panel and the stage's shape. */
-    private fun onWorkbenchChanged() {
-        hints?.refresh()
-        modeMenu?.findItem(R.id.probe)?.isChecked = workbench?.probing == true
-    }
-
-    override fun onFailureChanged(failure: RenderFailure?) {
-        hints?.failure = failure
-    }
-
-    override fun onNoSurfaceFormat(sizes: List<ConfigSizes>) {
-        hints?.oddSurface = sizes
-    }
-
-    override fun onProbeChanged() {
-        workbench?.onProbeChanged()
-    }
-
-    override fun onHeightChanged(mode: Mode, value: Float) {
-        hints?.showHeight(mode, value)
+        if (panelOpen) togglePanel() else super.onBackPressed()
     }
 
     override fun onResume() {
@@ -159,12 +89,17 @@ class MainActivity :
         super.onPause()
     }
 
+    override fun onSaveInstanceState(outState: Bundle) {
+        super.onSaveInstanceState(outState)
+        glView?.let { LabStateBundle.write(outState, it.snapshot(), clock.elapsedSeconds()) }
+        outState.putBoolean(PANEL_OPEN, panelOpen)
+    }
+
     override fun onCreateOptionsMenu(menu: Menu): Boolean {
-        if (glView == null) return false
+        if (controller == null) return false
         menuInflater.inflate(R.menu.modes, menu)
-        modeMenu = menu
-        menu.findItem(ModeUi.of(mode).menuId)?.isChecked = true
-        menu.findItem(R.id.probe)?.isChecked = workbench?.probing == true
+        this.menu = menu
+        updateMenu()
         return super.onCreateOptionsMenu(menu)
     }
 
@@ -177,14 +112,29 @@ class MainActivity :
         return true
     }
 
-    override fun onSaveInstanceState(outState: Bundle) {
-        super.onSaveInstanceState(outState)
-        glView?.let { LabStateBundle.write(outState, it.snapshot(), clock.elapsedSeconds()) }
-        outState.putBoolean(PANEL_OPEN, panelOpen)
+    private fun showMode(newMode: Mode) {
+        title = getString(ModeUi.of(newMode).title)
+        controller?.showMode(newMode) // the menu follows through updateMenu
+    }
+
+    /** The checked mode and the probe switch in the menu follow the workbench. */
+    private fun updateMenu() {
+        val menu = menu ?: return
+        val bench = workbench ?: return
+        menu.findItem(ModeUi.of(bench.mode).menuId)?.isChecked = true
+        menu.findItem(R.id.probe)?.isChecked = bench.probing
+    }
+
+    // What the GL view reports (posted to the UI thread) goes on to the stage.
+    override fun onFailureChanged(failure: RenderFailure?) = forward { it.onFailureChanged(failure) }
+    override fun onNoSurfaceFormat(sizes: List<ConfigSizes>) = forward { it.onNoSurfaceFormat(sizes) }
+    override fun onProbeChanged() = forward { it.onProbeChanged() }
+    override fun onHeightChanged(mode: Mode, value: Float) = forward { it.onHeightChanged(mode, value) }
+    private fun forward(event: (GlEvents) -> Unit) {
+        controller?.let(event)
     }
 
     private companion object {
-        const val GLES3_VERSION = 0x30000
         const val PANEL_OPEN = "lab4.panelOpen"
     }
 }

@@ -54,7 +54,7 @@ class ApkIT {
         for (element in listOf("adaptive-icon", "background", "foreground", "monochrome")) {
             assertTrue(layers.contains("E: $element"), "$icon lacks <$element>:\n$layers")
         }
-        // AGP's debug build type is debuggable (so MainActivity picks the checking GL), the release is not.
+        // AGP's debug build type is debuggable (so GlStartup picks the checking GL), the release is not.
         assertEquals(kind == "debug", badging.lines().any { it.trim() == "application-debuggable" }, badging)
     }
 

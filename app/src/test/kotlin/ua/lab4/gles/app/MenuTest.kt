@@ -65,7 +65,7 @@ class MenuTest {
             assertTrue("Diffuse is checked at start", menu.findItem(R.id.mode_diffuse).isChecked)
             for (ui in ModeUi.entries) {
                 assertTrue(shadowOf(activity).clickMenuItem(ui.menuId))
-                assertEquals(ui.mode, activity.mode)
+                assertEquals(ui.mode, activity.workbench!!.mode)
                 assertEquals(ui.mode, view.onGlThread { view.engine.lab.mode })
                 for (other in ModeUi.entries) {
                     assertEquals("${other.mode} checked?", other == ui, menu.findItem(other.menuId).isChecked)

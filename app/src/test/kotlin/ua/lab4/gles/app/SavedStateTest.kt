@@ -32,7 +32,7 @@ class SavedStateTest {
         controller.recreate()
         val second = controller.get()
         val restored = second.glView!!.onGlThread { second.glView!!.engine.lab.snapshot() }
-        assertEquals(Mode.NINE_CUBES, second.mode)
+        assertEquals(Mode.NINE_CUBES, second.workbench!!.mode)
         assertEquals(Mode.NINE_CUBES, restored.mode)
         for (mode in Mode.entries) {
             assertArrayEquals(

@@ -1,4 +1,4 @@
-package ua.lab4.gles.app
+package ua.lab4.gles.app.screen
 
 import android.annotation.TargetApi
 import android.app.Activity
@@ -9,7 +9,8 @@ import android.window.OnBackInvokedDispatcher
 /**
  * Android 13+: while the workbench panel is open ([follow] true), Back closes it ([close]) instead of leaving the
  * app: an OnBackInvokedCallback registered only while it is open, so an app-level Back still leaves (and the
- * system can show its predictive animation). Before 13, MainActivity.onBackPressed does the same. UI thread only.
+ * system can show its predictive animation). Make it only on 13+ (its class is new there); before 13, and on 13+
+ * without predictive back, MainActivity.onBackPressed does the same. UI thread only.
  */
 @TargetApi(Build.VERSION_CODES.TIRAMISU)
 class PanelBackCallback(private val activity: Activity, private val close: () -> Unit) {
