@@ -26,17 +26,23 @@ import ua.lab4.gles.engine.scene.Mode
 @RunWith(RobolectricTestRunner::class)
 @GraphicsMode(GraphicsMode.Mode.NATIVE)
 class ScreenLayoutTest {
-    /** The screen pixel of [s]'s light point: the engine framed at the GL view's size and covered edges. */
-    private fun lightPixel(s: PhoneScreen): Pair<Int, Int> {
-        val lab = LightingLab().apply {
-            resize(s.glRect.width(), s.glRect.height())
-            cover(s.covered.right, s.covered.bottom)
-            restore(s.snapshot!!.copy(mode = s.mode))
-        }
+    /** The engine as [s] shows it: framed at the GL view's size and covered edges, in its mode, at the Pyramid's time. */
+    private fun labOf(s: PhoneScreen) = LightingLab().apply {
+        resize(s.glRect.width(), s.glRect.height())
+        cover(s.covered.right, s.covered.bottom)
+        restore(s.snapshot!!.copy(mode = s.mode))
+        update(PhoneScreen.PYRAMID_TIME)
+    }
+
+    /** The screen pixel of [world], a point of [lab] (the engine as [s] shows it, [labOf]). */
+    private fun pixelOf(s: PhoneScreen, lab: LightingLab, world: Vector3f): Pair<Int, Int> {
         val p = FloatArray(2)
-        assertTrue(ScreenRay().project(lab.viewProjection, Vector3f(lab.scene.light), lab.width, lab.height, p))
+        assertTrue(ScreenRay().project(lab.viewProjection, world, lab.width, lab.height, p))
         return Pair(s.glRect.left + p[0].toInt(), s.glRect.top + p[1].toInt())
     }
+
+    /** The screen pixel of [s]'s light point. */
+    private fun lightPixel(s: PhoneScreen): Pair<Int, Int> = labOf(s).let { pixelOf(s, it, Vector3f(it.scene.light)) }
 
     private fun each(check: (PhoneScreen) -> Unit) {
         for (landscape in listOf(false, true)) {
@@ -117,20 +123,12 @@ class ScreenLayoutTest {
                     "hint ${s.hintRect.height()} px, panel ${panelRect.height()} px)",
                 share >= 0.45f
             )
-            val lab = LightingLab().apply {
-                resize(s.glRect.width(), s.glRect.height())
-                cover(s.covered.right, s.covered.bottom)
-                restore(s.snapshot!!)
-                update(PhoneScreen.PYRAMID_TIME)
-            }
-            val p = FloatArray(2)
+            val lab = labOf(s)
             for ((what, world) in listOf(
                 "light" to Vector3f(lab.scene.light),
                 "probe" to Vector3f(lab.scene.probe.worldPoint(lab.scene))
             )) {
-                assertTrue(ScreenRay().project(lab.viewProjection, world, lab.width, lab.height, p))
-                val x = s.glRect.left + p[0].toInt()
-                val y = s.glRect.top + p[1].toInt()
+                val (x, y) = pixelOf(s, lab, world)
                 assertTrue("$name: $what at ($x, $y) inside the GL view", s.glRect.contains(x, y))
                 assertEquals(
                     "$name: the UI is see-through at the $what ($x, $y)",
@@ -237,16 +235,7 @@ class ScreenLayoutTest {
             val share = (s.glRect.width() - s.covered.right) / (s.glRect.width() - controlFoot) *
                 (s.glRect.height() - s.covered.bottom) / s.glRect.height()
             assertTrue("$name: ${"%.2f".format(share)} of the scene visible", share >= 0.4f)
-            val lab = LightingLab().apply {
-                resize(s.glRect.width(), s.glRect.height())
-                cover(s.covered.right, s.covered.bottom)
-                restore(s.snapshot!!)
-                update(PhoneScreen.PYRAMID_TIME)
-            }
-            val p = FloatArray(2)
-            assertTrue(ScreenRay().project(lab.viewProjection, Vector3f(lab.scene.light), lab.width, lab.height, p))
-            val x = s.glRect.left + p[0].toInt()
-            val y = s.glRect.top + p[1].toInt()
+            val (x, y) = lightPixel(s)
             assertEquals("$name: the light at ($x, $y) is not covered", 0, Color.alpha(s.bitmap.getPixel(x, y)))
         }
 }
