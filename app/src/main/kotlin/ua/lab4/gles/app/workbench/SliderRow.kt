@@ -29,7 +29,7 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
     /** The bar (public for tests and accessibility). */
     val bar = SeekBar(context).apply {
         max = SliderScale.STEPS
-        contentDescription = context.getString(spokenName(scale))
+        contentDescription = context.getString(scale.spokenName)
         minimumHeight = PanelStyle.px(context, PanelStyle.ROW_DP)
         setOnSeekBarChangeListener(object : SeekBar.OnSeekBarChangeListener {
             override fun onProgressChanged(seekBar: SeekBar, progress: Int, fromUser: Boolean) {
@@ -70,18 +70,7 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
         if (Build.VERSION.SDK_INT >= Build.VERSION_CODES.R) {
             bar.stateDescription = number
         } else {
-            bar.contentDescription = "${context.getString(spokenName(scale))} $number"
-        }
-    }
-
-    private companion object {
-        fun spokenName(scale: SliderScale): Int = when (scale) {
-            SliderScale.KA -> R.string.spoken_ka
-            SliderScale.KD -> R.string.spoken_kd
-            SliderScale.KS -> R.string.spoken_ks
-            SliderScale.SHININESS -> R.string.spoken_shininess
-            SliderScale.KQ -> R.string.spoken_kq
-            SliderScale.INTENSITY -> R.string.spoken_intensity
+            bar.contentDescription = "${context.getString(scale.spokenName)} $number"
         }
     }
 }

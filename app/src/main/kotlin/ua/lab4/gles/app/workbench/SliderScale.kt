@@ -3,20 +3,22 @@ package ua.lab4.gles.app.workbench
 import kotlin.math.log10
 import kotlin.math.pow
 import kotlin.math.roundToInt
+import ua.lab4.gles.R
 import ua.lab4.gles.engine.lighting.Coefficient
 
 /**
  * How a workbench SeekBar (0..[STEPS]) maps to a value: linear from [min] to [max] in steps of [step], or, for p,
  * logarithmic (each third of the bar one decade: 1, 10, 100, 1000), rounded to a whole number from 10 up.
- * Values outside the range are clamped; non-finite ones go to [min].
+ * Values outside the range are clamped; non-finite ones go to [min]. [spokenName] is the string resource TalkBack
+ * says for the bar ("intensity").
  */
-enum class SliderScale(val coefficient: Coefficient, val step: Float, val logarithmic: Boolean) {
-    KA(Coefficient.KA, 0.01f, false),
-    KD(Coefficient.KD, 0.01f, false),
-    KS(Coefficient.KS, 0.01f, false),
-    SHININESS(Coefficient.SHININESS, 0.1f, true),
-    KQ(Coefficient.KQ, 0.01f, false),
-    INTENSITY(Coefficient.INTENSITY, 0.05f, false)
+enum class SliderScale(val coefficient: Coefficient, val step: Float, val logarithmic: Boolean, val spokenName: Int) {
+    KA(Coefficient.KA, 0.01f, false, R.string.spoken_ka),
+    KD(Coefficient.KD, 0.01f, false, R.string.spoken_kd),
+    KS(Coefficient.KS, 0.01f, false, R.string.spoken_ks),
+    SHININESS(Coefficient.SHININESS, 0.1f, true, R.string.spoken_shininess),
+    KQ(Coefficient.KQ, 0.01f, false, R.string.spoken_kq),
+    INTENSITY(Coefficient.INTENSITY, 0.05f, false, R.string.spoken_intensity)
     ;
 
     /** The coefficient's symbol and range (the engine's [Coefficient]). */
