@@ -83,15 +83,19 @@ class ScreenLayout(private val activity: Activity) {
     @Suppress("DEPRECATION") // API 28-29: WindowInsets.CONSUMED is API 30
     private fun consumed(insets: WindowInsets): WindowInsets = insets.consumeSystemWindowInsets()
 
-    private companion object {
-        const val MATCH = FrameLayout.LayoutParams.MATCH_PARENT
-        const val WRAP = FrameLayout.LayoutParams.WRAP_CONTENT
+    companion object {
+        /** The hint's text size (sp)... */
         const val HINT_SP = 14f
-        const val HINT_PADDING_DP = 12f
-        const val HINT_TEXT_COLOR = 0xFFEEEEEE.toInt()
-        const val HINT_BACKGROUND = 0x99000000.toInt()
-        const val TOOLBAR_COLOR = 0xFF1E1E26.toInt()
-        const val TITLE_COLOR = 0xFFFFFFFF.toInt()
-        const val BACKGROUND_COLOR = 0xFF050508.toInt()
+
+        /** ...and while the workbench panel is open (StageLayout): smaller, so the panel and the scene keep room. */
+        const val HINT_PANEL_SP = 12f
+        private const val MATCH = FrameLayout.LayoutParams.MATCH_PARENT
+        private const val WRAP = FrameLayout.LayoutParams.WRAP_CONTENT
+        private const val HINT_PADDING_DP = 12f
+        private const val HINT_TEXT_COLOR = 0xFFEEEEEE.toInt()
+        private const val HINT_BACKGROUND = 0x99000000.toInt()
+        private const val TOOLBAR_COLOR = 0xFF1E1E26.toInt()
+        private const val TITLE_COLOR = 0xFFFFFFFF.toInt()
+        private const val BACKGROUND_COLOR = 0xFF050508.toInt()
     }
 }

@@ -51,7 +51,8 @@ class StageLayout(
         set(value) {
             field = value
             panel.visibility = if (value) VISIBLE else GONE
-            hintText.setTextSize(TypedValue.COMPLEX_UNIT_SP, if (value) HINT_PANEL_SP else HINT_SP)
+            val size = if (value) ScreenLayout.HINT_PANEL_SP else ScreenLayout.HINT_SP
+            hintText.setTextSize(TypedValue.COMPLEX_UNIT_SP, size)
             requestLayout()
         }
 
@@ -80,7 +81,7 @@ class StageLayout(
         addView(panel)
         addView(heightControl)
         panel.visibility = GONE
-        hintText.setTextSize(TypedValue.COMPLEX_UNIT_SP, HINT_SP)
+        hintText.setTextSize(TypedValue.COMPLEX_UNIT_SP, ScreenLayout.HINT_SP)
     }
 
     private fun dp(v: Float) = (v * density + 0.5f).toInt()
@@ -159,17 +160,19 @@ class StageLayout(
     private fun exactly(size: Int) = MeasureSpec.makeMeasureSpec(size.coerceAtLeast(0), MeasureSpec.EXACTLY)
 
     private companion object {
-        /** The panel's share of the stage: its height in portrait, its width in landscape. */
+        /** The panel's share of the stage's height in portrait... */
         const val PANEL_PORTRAIT_SHARE = 0.3f
+
+        /** ...and at most this share where [PANEL_MIN_DP] asks for more. */
         const val PANEL_PORTRAIT_MAX = 0.35f
+
+        /** The panel's column: this share of the stage's width in landscape. */
         const val PANEL_LANDSCAPE_SHARE = 0.42f
 
         /** The panel's usable minimum (height in portrait, width in landscape) where the scene keeps enough. */
         const val PANEL_MIN_DP = 160f
-        const val GAP_DP = 4f
-        const val HINT_SP = 14f
 
-        /** With the panel open the hint is a little smaller, so the panel and the scene keep their room. */
-        const val HINT_PANEL_SP = 12f
+        /** Air between the height control and the right edge or the back gesture's zone (twice this above and below). */
+        const val GAP_DP = 4f
     }
 }
