@@ -12,7 +12,8 @@ import ua.lab4.gles.engine.scene.AnimationClock
  * context (first start and after a context loss) and rebuilds all GL objects there. [onFailureChanged] is called on
  * the GL thread whenever the engine's failure changes, checked after onSurfaceCreated and after every frame: with
  * the failure when the shaders cannot be built or a GL call failed, with null when the engine reports drawing
- * works again (after a frame or on a new surface). Comparing by identity allocates nothing per frame. Called by GLSurfaceView on its GL thread only.
+ * works again (after a frame or on a new surface). Comparing by identity allocates nothing per frame. Called by
+ * GLSurfaceView on its GL thread only.
  */
 class GlesRenderer(
     val engine: LightingRenderer,

@@ -2,12 +2,15 @@ package ua.lab4.gles.app.workbench
 
 import android.annotation.SuppressLint
 import android.content.Context
+import android.util.TypedValue
+import android.view.View
 import android.widget.Button
 import android.widget.CheckBox
 import android.widget.HorizontalScrollView
 import android.widget.LinearLayout
 import android.widget.ScrollView
 import android.widget.Switch
+import android.widget.TextView
 import ua.lab4.gles.R
 import ua.lab4.gles.engine.lighting.ColorSwatch
 import ua.lab4.gles.engine.lighting.LightingControls
@@ -15,10 +18,9 @@ import ua.lab4.gles.engine.lighting.LightingPreset
 
 /**
  * The lighting workbench (platform widgets only): the probe switch, Clear probe and Reset, the arrows' legend; the
- * presets; sliders for
- * Ka, Kd, Ks, p (logarithmic), kq and I; a switch per term and for F(D); light and surface colour swatches. It shows
- * one mode's [LightingControls] ([show]) and reports what the user changes to [listener]; it never changes the engine
- * itself. Scrolls when the screen is short. UI thread only.
+ * presets; sliders for Ka, Kd, Ks, p (logarithmic), kq and I; a switch per term and for F(D); light and surface colour
+ * swatches. It shows one mode's [LightingControls] ([show]) and reports what the user changes to [listener]; it never
+ * changes the engine itself. Scrolls when the screen is short. UI thread only.
  */
 @SuppressLint("ViewConstructor")
 class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollView(context) {
@@ -89,10 +91,10 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
             setPadding(pad, pad / 2, pad, pad)
             addView(row(probeSwitch, clearProbe, reset))
             addView(
-                android.widget.TextView(context).apply {
+                TextView(context).apply {
                     setText(R.string.probe_legend)
                     setTextColor(PanelStyle.TEXT)
-                    setTextSize(android.util.TypedValue.COMPLEX_UNIT_SP, PanelStyle.LEGEND_SP)
+                    setTextSize(TypedValue.COMPLEX_UNIT_SP, PanelStyle.LEGEND_SP)
                 }
             )
             addView(row(*presetButtons.values.toTypedArray()))
@@ -151,14 +153,14 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
     }
 
     /** A horizontally scrolling row, so long (Ukrainian, large font) labels never squeeze or clip. */
-    private fun row(vararg views: android.view.View) = scrolling(
+    private fun row(vararg views: View) = scrolling(
         LinearLayout(context).apply {
             orientation = LinearLayout.HORIZONTAL
             views.forEach { addView(it) }
         }
     )
 
-    private fun scrolling(content: android.view.View) = HorizontalScrollView(context).apply {
+    private fun scrolling(content: View) = HorizontalScrollView(context).apply {
         isHorizontalScrollBarEnabled = false
         addView(content)
     }
