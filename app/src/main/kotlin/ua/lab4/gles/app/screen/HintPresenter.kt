@@ -2,6 +2,7 @@ package ua.lab4.gles.app.screen
 
 import android.content.Context
 import android.widget.TextView
+import java.util.Locale
 import ua.lab4.gles.R
 import ua.lab4.gles.app.gl.ConfigSizes
 import ua.lab4.gles.app.workbench.WorkbenchController
@@ -71,9 +72,9 @@ class HintPresenter(
     fun showHeight(mode: Mode, value: Float) {
         if (mode != workbench.mode) return
         val text = if (mode == Mode.NINE_CUBES) {
-            context.getString(R.string.pitch_value, "%.0f".format(java.util.Locale.ROOT, value))
+            context.getString(R.string.pitch_value, "%.0f".format(Locale.ROOT, value))
         } else {
-            context.getString(R.string.height_value, "%.2f".format(java.util.Locale.ROOT, value))
+            context.getString(R.string.height_value, "%.2f".format(Locale.ROOT, value))
         }
         heightControl.showValue(text)
     }

@@ -12,10 +12,10 @@ import ua.lab4.gles.engine.scene.Mode
 
 /**
  * The UI side of the lab: the ONLY UI copy of the mode shown, the probe switch and each mode's [LightingControls]
- * (read from the restored [lab] before its GL thread starts), the [panel] that shows them, and the probe's numbers
- * ([probeTerms], read from [readout] when [onProbeChanged] is called). Every change goes to the engine through
- * [commands] (the GL view, which carries it to the GL thread); [onChanged] then tells the screen to redraw the hint.
- * UI thread only.
+ * (read from the restored [lab] before the GL thread first uses it), the [panel] that shows them, and the probe's
+ * numbers ([probeTerms], read from [readout] when [onProbeChanged] is called). Every change goes to the engine
+ * through [commands] (the GL view, which carries it to the GL thread); [onChanged] then tells the screen to redraw
+ * the hint. UI thread only.
  */
 class WorkbenchController(
     context: Context,
