@@ -28,7 +28,7 @@ object GlStartup {
     }
 
     /** The engine's [Gl] on GLES32: in a debuggable build wrapped in [CheckedGl] (a GL error throws at its call). */
-    private fun backend(context: Context): Gl {
+    internal fun backend(context: Context): Gl {
         val debuggable = context.applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
         return if (debuggable) CheckedGl(AndroidGl()) else AndroidGl()
     }
