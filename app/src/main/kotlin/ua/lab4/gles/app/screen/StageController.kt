@@ -26,6 +26,8 @@ class StageController(
     glView: LabSurfaceView,
     private val onChanged: () -> Unit
 ) : GlEvents {
+    // The parts are built in this order; none calls ::refresh while being built (the hint presenter comes last).
+
     /** The mode, the probe switch, each mode's controls, and the panel. */
     val workbench = WorkbenchController(activity, lab, glView, glView.probeReadout, ::refresh)
 
