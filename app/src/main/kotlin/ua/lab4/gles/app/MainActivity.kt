@@ -5,8 +5,6 @@ import android.os.Bundle
 import android.view.Menu
 import android.view.MenuItem
 import ua.lab4.gles.R
-import ua.lab4.gles.app.gl.ConfigSizes
-import ua.lab4.gles.app.gl.GlEvents
 import ua.lab4.gles.app.gl.GlStartup
 import ua.lab4.gles.app.gl.LabSurfaceView
 import ua.lab4.gles.app.screen.ModeUi
@@ -14,20 +12,17 @@ import ua.lab4.gles.app.screen.ScreenLayout
 import ua.lab4.gles.app.screen.StageController
 import ua.lab4.gles.app.screen.StageLayout
 import ua.lab4.gles.app.workbench.WorkbenchController
-import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.scene.Mode
 
 /**
  * Lab4_GLES: four lighting modes over a GL view, a hint and the workbench. No GL code here. onCreate puts the screen
- * together: the frame ([ScreenLayout]), the ES 3 check and the GL view ([GlStartup]), the lab restored
- * ([LabStateBundle]), the stage over the GL view ([StageController]). The rest is the activity's own: lifecycle
- * (the clock and the GL view), the menu and the title, Back, saved state; what the GL view reports goes on to the
- * stage. UI thread only.
+ * together: the frame ([ScreenLayout]), the ES 3 check ([GlStartup]), the lab restored ([LabStateBundle]), the
+ * stage: the GL view and what is over it ([StageController], which also takes the GL view's events). The rest is
+ * the activity's own: lifecycle (the clock and the GL view), the menu and the title, Back, saved state.
+ * UI thread only.
  */
-class MainActivity :
-    Activity(),
-    GlEvents {
+class MainActivity : Activity() {
     /** Animation time for the Pyramid; runs only while the activity is resumed. */
     val clock = AnimationClock()
 
@@ -35,12 +30,12 @@ class MainActivity :
     lateinit var screen: ScreenLayout
         private set
 
-    /** The GL view, or null on a device without OpenGL ES 3 (as is [controller]). */
-    var glView: LabSurfaceView? = null
+    /** The stage: the GL view, the workbench, height control, hint, panel; null on a device without OpenGL ES 3. */
+    var controller: StageController? = null
         private set
 
-    /** The stage over the GL view: workbench, height control, hint, panel. */
-    private var controller: StageController? = null
+    /** The GL view (null without OpenGL ES 3). */
+    val glView: LabSurfaceView? get() = controller?.glView
 
     /** The options menu once created (the mode and the probe switch show as checked items). */
     private var menu: Menu? = null
@@ -60,8 +55,7 @@ class MainActivity :
         setActionBar(screen.toolbar)
         if (!GlStartup.hasEs3(this)) return screen.showMessage(getString(R.string.no_gles3))
         val lab = LabStateBundle.restoreLab(savedInstanceState, clock)
-        val view = GlStartup.createView(this, lab, clock, events = this).also { glView = it }
-        val stage = StageController(this, screen, lab, view, onChanged = ::updateMenu).also { controller = it }
+        val stage = StageController(this, screen, lab, clock, onChanged = ::updateMenu).also { controller = it }
         stage.panelOpen = savedInstanceState?.getBoolean(PANEL_OPEN, false) ?: false
         showMode(lab.mode)
     }
@@ -123,15 +117,6 @@ class MainActivity :
         val bench = workbench ?: return
         menu.findItem(ModeUi.of(bench.mode).menuId)?.isChecked = true
         menu.findItem(R.id.probe)?.isChecked = bench.probing
-    }
-
-    // What the GL view reports (posted to the UI thread) goes on to the stage.
-    override fun onFailureChanged(failure: RenderFailure?) = forward { it.onFailureChanged(failure) }
-    override fun onNoSurfaceFormat(sizes: List<ConfigSizes>) = forward { it.onNoSurfaceFormat(sizes) }
-    override fun onProbeChanged() = forward { it.onProbeChanged() }
-    override fun onHeightChanged(mode: Mode, value: Float) = forward { it.onHeightChanged(mode, value) }
-    private fun forward(event: (GlEvents) -> Unit) {
-        controller?.let(event)
     }
 
     private companion object {

@@ -69,18 +69,19 @@ class FailureReportTest {
     fun `the hint says which failure it is and clears when drawing works again`() {
         Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
             val activity = c.get()
+            val stage = activity.controller!! // where the GL view posts its events
             val normal = activity.screen.hint.text.toString()
-            activity.onFailureChanged(
+            stage.onFailureChanged(
                 RenderFailure(RenderFailure.Kind.GL_CALL, "glDrawArrays failed: GL_OUT_OF_MEMORY")
             )
             val gl = activity.screen.hint.text.toString()
             assertTrue(gl, gl.startsWith("An OpenGL ES call failed while drawing") && gl.contains("GL_OUT_OF_MEMORY"))
-            activity.onFailureChanged(RenderFailure(RenderFailure.Kind.SHADERS, "phong.frag did not compile"))
+            stage.onFailureChanged(RenderFailure(RenderFailure.Kind.SHADERS, "phong.frag did not compile"))
             val shaders = activity.screen.hint.text.toString()
             assertTrue(shaders, shaders.startsWith("The shaders could not be built") && shaders.contains("phong.frag"))
             shadowOf(activity).clickMenuItem(ua.lab4.gles.R.id.mode_pyramid)
             assertTrue("it stays in every mode", activity.screen.hint.text.startsWith("The shaders could not be built"))
-            activity.onFailureChanged(null)
+            stage.onFailureChanged(null)
             val back = activity.screen.hint.text.toString()
             assertTrue(back, back.startsWith("Cres = F(D)·(0.30·Ca·Cp + 0.40·cosθ·C·Cp + 0.30·cos²⁰⁰α·C)"))
             assertTrue(normal, normal.startsWith("Cres = F(D)·(0.30·Ca·Cp + 0.70·cosθ·C·Cp)"))
@@ -91,7 +92,7 @@ class FailureReportTest {
     @Config(qualifiers = "uk")
     fun `the failure is in Ukrainian too`() {
         Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
-            c.get().onFailureChanged(RenderFailure(RenderFailure.Kind.GL_CALL, "x"))
+            c.get().controller!!.onFailureChanged(RenderFailure(RenderFailure.Kind.GL_CALL, "x"))
             assertTrue(c.get().screen.hint.text.startsWith("Виклик OpenGL ES завершився помилкою"))
         }
     }

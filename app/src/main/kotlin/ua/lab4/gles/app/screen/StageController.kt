@@ -4,15 +4,17 @@ import android.app.Activity
 import android.os.Build
 import ua.lab4.gles.app.gl.ConfigSizes
 import ua.lab4.gles.app.gl.GlEvents
+import ua.lab4.gles.app.gl.GlStartup
 import ua.lab4.gles.app.gl.LabSurfaceView
 import ua.lab4.gles.app.workbench.WorkbenchController
 import ua.lab4.gles.engine.render.RenderFailure
+import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /**
- * The stage under the toolbar, put together once when the device has OpenGL ES 3, and kept in step: over the
- * [glView] the [workbench] (the UI copy of the mode, the probe switch and the controls, showing its panel), the
+ * The stage under the toolbar, put together once when the device has OpenGL ES 3, and kept in step: the [glView]
+ * ([GlStartup] makes it, drawing [lab] with [clock]; its [GlEvents] come here), over it the [workbench] (the UI copy of the mode, the probe switch and the controls, showing its panel), the
  * [HeightControl] and the hint, placed by the [layout] in the [screen]; [HintPresenter] keeps the hint current. It
  * shows a mode, opens and closes the panel (on Android 13+ with Back closing it first, [PanelBackCallback]) and hands
  * each of the GL view's [GlEvents] to the part it concerns. [onChanged] is called after each change the hint follows
@@ -23,10 +25,14 @@ class StageController(
     activity: Activity,
     screen: ScreenLayout,
     lab: LightingLab,
-    glView: LabSurfaceView,
+    clock: AnimationClock,
     private val onChanged: () -> Unit
 ) : GlEvents {
-    // The parts are built in this order; none calls ::refresh while being built (the hint presenter comes last).
+    // The parts are built in this order; none calls ::refresh while being built (the hint presenter comes last),
+    // and the GL view posts its events to the UI thread, so none arrives before the stage is complete.
+
+    /** The GL view; its events come to this stage. */
+    val glView: LabSurfaceView = GlStartup.createView(activity, lab, clock, events = this)
 
     /** The mode, the probe switch, each mode's controls, and the panel. */
     val workbench = WorkbenchController(activity, lab, glView, glView.probeReadout, ::refresh)
