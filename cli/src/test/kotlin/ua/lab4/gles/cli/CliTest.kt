@@ -8,6 +8,7 @@ import org.junit.jupiter.api.Assertions.assertThrows
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 
 /** The convention itself, on a tool of its own: help on stdout with 0, every kind of bad argument one line with 2. */
@@ -20,8 +21,8 @@ class CliTest {
         @Option(names = ["--count"], paramLabel = "N", description = ["how many, 1 to 9"])
         var count = 1
 
-        @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-        var help = false
+        @Mixin
+        var help: HelpOption = HelpOption()
 
         var ran = false
 

@@ -5,8 +5,10 @@ import kotlin.system.exitProcess
 import org.junit.runner.JUnitCore
 import org.junit.runner.Request
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.HelpOption
 import ua.lab4.gles.cli.Size
 
 /**
@@ -45,8 +47,8 @@ class PhoneScreensCommand : Cli.Tool {
     )
     var font: Float = 1f
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     override fun check() {
         require(device.width in DP_SIDES && device.height in DP_SIDES) {

@@ -2,8 +2,10 @@ package ua.lab4.gles.desktop.bench
 
 import java.io.File
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.HelpOption
 import ua.lab4.gles.cli.Size
 import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_HEIGHT
 import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_SIZE
@@ -38,8 +40,8 @@ class BenchCommand : Cli.Tool {
     @Option(names = ["--out"], paramLabel = "FILE", description = ["the JSON written (default out/bench.json)"])
     var out: File = File("out/bench.json")
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     /** The request these options make; throws IllegalArgumentException with one line when out of range. */
     fun request(): BenchRequest = BenchRequest(size.width, size.height, frames, out)

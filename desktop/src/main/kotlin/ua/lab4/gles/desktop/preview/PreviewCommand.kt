@@ -1,8 +1,10 @@
 package ua.lab4.gles.desktop.preview
 
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.HelpOption
 import ua.lab4.gles.cli.Size
 
 /** `./lab4 preview`'s command line (picocli, the [Cli] convention): the window size, then [runPreview]. */
@@ -28,8 +30,8 @@ class PreviewCommand : Cli.Tool {
     )
     var size: Size = Size(DEFAULT_WIDTH, DEFAULT_HEIGHT)
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     override fun run() = runPreview(size.width, size.height)
 }

@@ -3,7 +3,9 @@ package ua.lab4.gles.desktop.report
 import java.io.File
 import picocli.CommandLine
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
+import ua.lab4.gles.cli.HelpOption
 
 /**
  * The options of `./lab4 report` (picocli). [toRequest] merges them over the `--config` file (flags win) into a
@@ -88,8 +90,8 @@ class ReportCommand {
     @Option(names = ["--root"], paramLabel = "DIR", hidden = true, description = ["the project folder"])
     var root: File = File(".")
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     /** The request these options ask for; throws IllegalArgumentException with one line for a bad value. */
     fun toRequest(): ReportRequest {

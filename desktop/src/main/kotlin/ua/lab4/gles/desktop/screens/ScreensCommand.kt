@@ -2,9 +2,11 @@ package ua.lab4.gles.desktop.screens
 
 import java.io.File
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 import picocli.CommandLine.Parameters
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.HelpOption
 
 /** The screen composer's command line (picocli, the [Cli] convention): two folders, then [composeScreens]. */
 @Command(
@@ -24,8 +26,8 @@ class ScreensCommand : Cli.Tool {
     @Parameters(index = "1", paramLabel = "OUT_DIR", description = ["where the phone screens go"])
     lateinit var outDir: File
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     override fun check() {
         require(uiDir.isDirectory) { "UI_DIR $uiDir is not a folder" }

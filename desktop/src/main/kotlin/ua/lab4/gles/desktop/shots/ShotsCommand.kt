@@ -2,8 +2,10 @@ package ua.lab4.gles.desktop.shots
 
 import java.io.File
 import picocli.CommandLine.Command
+import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.cli.HelpOption
 import ua.lab4.gles.cli.Pixel
 import ua.lab4.gles.cli.Rgb
 import ua.lab4.gles.cli.Size
@@ -108,8 +110,8 @@ class ShotsCommand : Cli.Tool {
     )
     var probe: Pixel? = null
 
-    @Option(names = ["-h", "--help"], usageHelp = true, description = ["this text"])
-    var help: Boolean = false
+    @Mixin
+    var help: HelpOption = HelpOption()
 
     /** The request these options make; throws IllegalArgumentException with one line for a value out of range. */
     fun request(): ShotRequest {
