@@ -28,7 +28,7 @@
       <groupId>org.jetbrains.kotlin</groupId>
       <artifactId>kotlin-stdlib</artifactId>
     </dependency>
-    <!-- The Android framework (API 35) to compile against; the device provides it at run time. -->
+    <!-- The Android framework (Android 16, API 36: android-all 16) to compile against; the device provides it at run time. -->
     <dependency>
       <groupId>org.robolectric</groupId>
       <artifactId>android-all</artifactId>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- desktop: the LWJGL implementation of the engine's Gl. Headless EGL on Mesa (tests, shots, bench)
-     and a GLFW window (preview). -->
+<!-- desktop: the tools around the engine: the LWJGL implementation of its Gl (headless EGL on Mesa, a GLFW window),
+     and the programs shots, bench, preview, the screen composer and the report (docs/ARCHITECTURE.md). -->
 <project xmlns="http://maven.apache.org/POM/4.0.0"
          xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
          xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">

@@ -7,14 +7,21 @@ import ua.lab4.gles.engine.scene.LabSnapshotCodec
 import ua.lab4.gles.engine.scene.LightingLab
 
 /**
- * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch) and the animation time (Double
- * seconds) into a Bundle and reads them back (rotation, process death). The snapshot's entries are the engine's
- * [LabSnapshotCodec] ones, each key prefixed with `lab4.`. Garbage read back is bounded by the engine
+ * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch), the animation time (Double
+ * seconds) and whether the workbench panel is open into a Bundle and reads them back (rotation, process death): the
+ * one home of the activity's saved state. The snapshot's entries are the engine's [LabSnapshotCodec] ones, each key
+ * prefixed with `lab4.`; the app's own two keys are `lab4.ui.*`, which no codec key is. Garbage read back is bounded by the engine
  * (AnimationClock.restore, Scene.restoreState).
  */
 object LabStateBundle {
     private const val PREFIX = "lab4."
-    private const val TIME = "lab4.animationSeconds"
+    private const val TIME = "lab4.ui.animationSeconds"
+    private const val PANEL_OPEN = "lab4.ui.panelOpen"
+
+    /** Whether the workbench panel was open; false when nothing was saved. */
+    fun panelOpen(bundle: Bundle?): Boolean = bundle?.getBoolean(PANEL_OPEN, false) ?: false
+
+    fun writePanelOpen(bundle: Bundle, open: Boolean) = bundle.putBoolean(PANEL_OPEN, open)
 
     fun write(bundle: Bundle, snapshot: LabSnapshot, animationSeconds: Double) {
         LabSnapshotCodec.write(

@@ -31,23 +31,23 @@ class MainActivity : Activity() {
         private set
 
     /** The stage: the GL view, the workbench, height control, hint, panel; null on a device without OpenGL ES 3. */
-    var controller: StageController? = null
+    var stageController: StageController? = null
         private set
 
     /** The GL view (null without OpenGL ES 3). */
-    val glView: LabSurfaceView? get() = controller?.glView
+    val glView: LabSurfaceView? get() = stageController?.glView
 
     /** The options menu once created (the mode and the probe switch show as checked items). */
     private var menu: Menu? = null
 
     /** The workbench: mode, probe switch, controls, panel. */
-    val workbench: WorkbenchController? get() = controller?.workbench
+    val workbench: WorkbenchController? get() = stageController?.workbench
 
     /** The GL view with the height control, the hint and the panel over it. */
-    val stage: StageLayout? get() = controller?.layout
+    val stageLayout: StageLayout? get() = stageController?.layout
 
     /** Whether the workbench panel is open (saved across rotation). */
-    val panelOpen: Boolean get() = controller?.panelOpen == true
+    val panelOpen: Boolean get() = stageController?.panelOpen == true
 
     override fun onCreate(savedInstanceState: Bundle?) {
         super.onCreate(savedInstanceState)
@@ -55,14 +55,15 @@ class MainActivity : Activity() {
         setActionBar(screen.toolbar)
         if (!GlStartup.hasEs3(this)) return screen.showMessage(getString(R.string.no_gles3))
         val lab = LabStateBundle.restoreLab(savedInstanceState, clock)
-        val stage = StageController(this, screen, lab, clock, onChanged = ::updateMenu).also { controller = it }
-        stage.panelOpen = savedInstanceState?.getBoolean(PANEL_OPEN, false) ?: false
+        stageController = StageController(this, screen, lab, clock, onChanged = ::updateMenu).apply {
+            panelOpen = LabStateBundle.panelOpen(savedInstanceState)
+        }
         showMode(lab.mode)
     }
 
     /** Opens or closes the workbench panel. */
     fun togglePanel() {
-        controller?.let { it.panelOpen = !it.panelOpen }
+        stageController?.let { it.panelOpen = !it.panelOpen }
     }
 
     @Deprecated("Android 13+ uses PanelBackCallback; this serves 28-32 and 33+ without predictive back")
@@ -86,11 +87,11 @@ class MainActivity : Activity() {
     override fun onSaveInstanceState(outState: Bundle) {
         super.onSaveInstanceState(outState)
         glView?.let { LabStateBundle.write(outState, it.snapshot(), clock.elapsedSeconds()) }
-        outState.putBoolean(PANEL_OPEN, panelOpen)
+        LabStateBundle.writePanelOpen(outState, panelOpen)
     }
 
     override fun onCreateOptionsMenu(menu: Menu): Boolean {
-        if (controller == null) return false
+        if (stageController == null) return false
         menuInflater.inflate(R.menu.modes, menu)
         this.menu = menu
         updateMenu()
@@ -108,7 +109,7 @@ class MainActivity : Activity() {
 
     private fun showMode(newMode: Mode) {
         title = getString(ModeUi.of(newMode).title)
-        controller?.showMode(newMode) // the menu follows through updateMenu
+        stageController?.showMode(newMode) // the menu follows through updateMenu
     }
 
     /** The checked mode and the probe switch in the menu follow the workbench. */
@@ -117,9 +118,5 @@ class MainActivity : Activity() {
         val bench = workbench ?: return
         menu.findItem(ModeUi.of(bench.mode).menuId)?.isChecked = true
         menu.findItem(R.id.probe)?.isChecked = bench.probing
-    }
-
-    private companion object {
-        const val PANEL_OPEN = "lab4.panelOpen"
     }
 }

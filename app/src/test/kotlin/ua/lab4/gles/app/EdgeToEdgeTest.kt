@@ -46,7 +46,7 @@ class EdgeToEdgeTest {
             for ((name, r) in listOf(
                 "toolbar content" to toolbarContent,
                 "GL view" to bounds(activity.glView!!),
-                "hint" to bounds(activity.stage!!.hintBox)
+                "hint" to bounds(activity.stageLayout!!.hintBox)
             )) {
                 assertTrue("$name $r must lie inside the safe area $area of $window", area.contains(r))
                 assertTrue("$name is laid out: $r", r.width() > 0 && r.height() > 0)
@@ -58,7 +58,7 @@ class EdgeToEdgeTest {
             assertEquals(
                 "the hint sits at the bottom of the GL view",
                 bounds(activity.glView!!).bottom,
-                bounds(activity.stage!!.hintBox).bottom
+                bounds(activity.stageLayout!!.hintBox).bottom
             )
         }
     }

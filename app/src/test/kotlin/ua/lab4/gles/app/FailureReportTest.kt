@@ -69,7 +69,7 @@ class FailureReportTest {
     fun `the hint says which failure it is and clears when drawing works again`() {
         Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
             val activity = c.get()
-            val stage = activity.controller!! // where the GL view posts its events
+            val stage = activity.stageController!! // where the GL view posts its events
             val normal = activity.screen.hint.text.toString()
             stage.onFailureChanged(
                 RenderFailure(RenderFailure.Kind.GL_CALL, "glDrawArrays failed: GL_OUT_OF_MEMORY")
@@ -89,10 +89,22 @@ class FailureReportTest {
     }
 
     @Test
+    fun `without an accepted surface format the hint names the config drawn with, the deepest`() {
+        Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
+            val offered = listOf(ConfigSizes(5, 6, 5, 0, 0), ConfigSizes(10, 10, 10, 2, 0), ConfigSizes(4, 4, 4, 4, 8))
+            assertEquals("EglConfigChooser draws with this one", 2, SurfaceFormat.fallback(offered))
+            c.get().stageController!!.onNoSurfaceFormat(offered)
+            val hint = c.get().screen.hint.text.toString()
+            assertTrue(hint, hint.contains(offered[2].toString()))
+            assertTrue(hint, !hint.contains(offered[0].toString()))
+        }
+    }
+
+    @Test
     @Config(qualifiers = "uk")
     fun `the failure is in Ukrainian too`() {
         Robolectric.buildActivity(MainActivity::class.java).setup().use { c ->
-            c.get().controller!!.onFailureChanged(RenderFailure(RenderFailure.Kind.GL_CALL, "x"))
+            c.get().stageController!!.onFailureChanged(RenderFailure(RenderFailure.Kind.GL_CALL, "x"))
             assertTrue(c.get().screen.hint.text.startsWith("Виклик OpenGL ES завершився помилкою"))
         }
     }

@@ -79,7 +79,7 @@ class HeightControlTest {
                 assertEquals(control.width, rects[0].width())
                 assertEquals(control.height, rects[0].height())
             }
-            assertEquals("not over the hint", true, r.bottom <= Phones.bounds(activity.stage!!.hintBox).top)
+            assertEquals("not over the hint", true, r.bottom <= Phones.bounds(activity.stageLayout!!.hintBox).top)
         }
     }
 

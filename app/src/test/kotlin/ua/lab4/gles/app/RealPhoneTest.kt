@@ -124,19 +124,19 @@ class RealPhoneTest {
             val panel = activity.workbench!!.panel
             Phones.settle(activity)
             val tall = panel.height
-            val stage = activity.stage!!.height
+            val stage = activity.stageLayout!!.height
             assertEquals(0.3, tall / stage.toDouble(), 0.01)
             Phones.resize(activity, 1233, 1500) // the split-screen divider moved
             val short = panel.height
             assertTrue("panel $tall -> $short px in a shorter window", short < tall)
-            val minimum = minOf(160 * activity.resources.displayMetrics.density, 0.35f * activity.stage!!.height)
+            val minimum = minOf(160 * activity.resources.displayMetrics.density, 0.35f * activity.stageLayout!!.height)
             assertTrue("it keeps a usable minimum: $short px", short >= minimum - 1)
             Phones.resize(activity, 2742, 1233) // wider than high: the panel moves beside the scene
-            assertTrue(activity.stage!!.landscape)
+            assertTrue(activity.stageLayout!!.landscape)
             assertEquals(
                 "a column the stage's height",
-                activity.stage!!.height,
-                panel.height + activity.stage!!.hintBox.height
+                activity.stageLayout!!.height,
+                panel.height + activity.stageLayout!!.hintBox.height
             )
         }
     }

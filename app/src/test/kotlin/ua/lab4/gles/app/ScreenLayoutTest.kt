@@ -188,7 +188,7 @@ class ScreenLayoutTest {
             )
             if (s.navigationRight) screen.right -= s.navigationBar
             assertTrue("$name: hint ${s.hintRect} on screen $screen", screen.contains(s.hintRect))
-            val control = PhoneScreen.boundsOf(s.activity.stage!!.heightControl)
+            val control = PhoneScreen.boundsOf(s.activity.stageLayout!!.heightControl)
             assertTrue("$name: height control $control on screen", screen.contains(control))
             assertTrue(
                 "$name: height control $control out of the back zone",
@@ -226,7 +226,7 @@ class ScreenLayoutTest {
             val usable = if (landscape) panel.width() else panel.height()
             val stage = if (landscape) s.glRect.width() else s.glRect.height()
             assertTrue("$name: panel $usable px", usable >= minOf(160 * density, 0.35f * stage) - 1)
-            val control = PhoneScreen.boundsOf(s.activity.stage!!.heightControl)
+            val control = PhoneScreen.boundsOf(s.activity.stageLayout!!.heightControl)
             assertTrue(
                 "$name: the panel leaves the height control free",
                 !android.graphics.Rect.intersects(control, panel)

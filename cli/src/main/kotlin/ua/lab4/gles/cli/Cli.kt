@@ -7,11 +7,12 @@ import kotlin.system.exitProcess
 import picocli.CommandLine
 
 /**
- * The tools' one command-line convention (the desktop tools and the app's phone-screen program), on picocli: `--help` (or `-h`) prints the usage to stdout and
- * exits 0; a bad argument (unknown option, missing or malformed value, a value out of range) prints ONE line to
- * stderr and exits 2 ([BAD_ARGUMENT]); otherwise the tool runs. A tool is a picocli `@Command` class that is a
- * [Tool]: picocli fills its `@Option` fields, [Tool.check] rejects what picocli cannot (ranges, combinations) with
- * an IllegalArgumentException whose message is that one line, [Tool.run] does the work.
+ * The tools' one command-line convention (the desktop tools and the app's phone-screen program), on picocli:
+ * `--help` (or `-h`, [HelpOption]) prints the usage to stdout and exits 0; a bad argument (unknown option, missing
+ * or malformed value, a value out of range) prints ONE line to stderr and exits 2 ([BAD_ARGUMENT]); otherwise the
+ * tool runs. A tool is a picocli `@Command` class that is a [Tool]: picocli fills its `@Option` fields, [Tool.check]
+ * rejects what picocli cannot (ranges, combinations) with an IllegalArgumentException whose message is that one
+ * line, [Tool.run] does the work. The usage is [USAGE_WIDTH] columns and lists the options as the tool declares them.
  */
 object Cli {
     /** The exit code of a bad argument. */
@@ -69,6 +70,7 @@ object Cli {
 
     private fun commandLine(tool: Tool) = CommandLine(tool).apply {
         usageHelpWidth = USAGE_WIDTH
+        commandSpec.usageMessage().sortOptions(false) // the usage lists the options as the tool declares them
         isCaseInsensitiveEnumValuesAllowed = true
         registerConverter(Size::class.java, converter(Size::parse))
         registerConverter(Pixel::class.java, converter(Pixel::parse))

@@ -23,12 +23,12 @@ class PackageStackTest {
     }
 
     @Test
-    fun `the check itself finds a package used sideways, one used upwards, an unranked one and a missing one`() {
+    fun `the check finds packages used sideways and upwards, the root package used, unranked and missing ones`() {
         val root = Files.createTempDirectory("stack").toFile()
         fun source(path: String, text: String) = File(root, path).apply { parentFile.mkdirs() }.writeText(text)
         source("a/A.kt", "package x.a\nimport x.b.B\nval y = x.c.C()\n")
         source("b/B.kt", "package x.b\nimport x.a.A\n")
-        source("c/C.kt", "package x.c\nimport x.a.A\n")
+        source("c/C.kt", "package x.c\nimport x.a.A\nimport x.Root\n")
         source("odd/O.kt", "package x.odd\n")
         source("Root.kt", "package x\n")
         val problems = PackageStack("x", mapOf("a" to 0, "b" to 0, "c" to 1, "gone" to 2)).problems(root)
@@ -40,6 +40,7 @@ class PackageStackTest {
                 "A.kt (a) uses b",
                 "A.kt (a) uses c",
                 "B.kt (b) uses a",
+                "C.kt (c) uses the root package",
                 "O.kt is in odd, which has no place in the stack"
             ),
             problems

@@ -22,7 +22,8 @@ import ua.lab4.gles.engine.scene.NineCubesScene
  * construct it and call its methods on the UI thread; every command ([LabCommands]) and touch reaches the engine on
  * the GL thread through [queueEvent], and [events] are posted back to the UI thread. Renders continuously, keeps the
  * screen on and asks the display for [ANIMATION_FPS] only while the current scene animates (Pyramid); otherwise it
- * draws on demand, after each input that changed something. The lab's [snapshot] is taken only when asked for.
+ * draws on demand, after each input that changed something. The lab's [snapshot] is taken on the GL thread only on
+ * a save or a pause, never per touch.
  */
 @SuppressLint("ViewConstructor")
 class LabSurfaceView(
@@ -42,7 +43,7 @@ class LabSurfaceView(
     @Volatile
     private var pausedSnapshot: LabSnapshot = engine.lab.snapshot()
 
-    /** How many snapshots the GL thread has taken (one per save or pause, never per touch). */
+    /** How many snapshots the GL thread has taken (one per save or pause, never per touch): for the tests. */
     @Volatile
     var snapshotsTaken = 0
         private set

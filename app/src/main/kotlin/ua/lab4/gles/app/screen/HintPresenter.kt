@@ -5,6 +5,7 @@ import android.widget.TextView
 import java.util.Locale
 import ua.lab4.gles.R
 import ua.lab4.gles.app.gl.ConfigSizes
+import ua.lab4.gles.app.gl.SurfaceFormat
 import ua.lab4.gles.app.workbench.WorkbenchController
 import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.Mode
@@ -51,7 +52,8 @@ class HintPresenter(
             HintState(
                 bench.mode,
                 failure,
-                oddSurface?.let { it.firstOrNull()?.toString() ?: "-" },
+                // the config EglConfigChooser draws with: the one SurfaceFormat.fallback picks
+                oddSurface?.let { sizes -> sizes.getOrNull(SurfaceFormat.fallback(sizes))?.toString() ?: "-" },
                 bench.currentControls,
                 bench.probing,
                 bench.probeShown,

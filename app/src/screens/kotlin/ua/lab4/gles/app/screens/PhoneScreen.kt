@@ -22,9 +22,9 @@ import ua.lab4.gles.engine.scene.Mode
 /**
  * One phone screen drawn by the real framework (Robolectric's native graphics): MainActivity in [mode], laid out
  * with the system bars' insets dispatched as Android 15+ does for an edge-to-edge app, the decor view drawn into a
- * Bitmap, then the bars painted over it the way the system draws them with 3-button navigation: a transparent
- * status bar (light icons, drawn as a clock and a battery) over the app's toolbar, and a translucent dark scrim
- * behind the navigation buttons. The GL view cannot draw here (no surface): it is made transparent, so its
+ * Bitmap, then the bars painted over it the way the system draws them: a transparent status bar (light icons,
+ * drawn as a clock and a battery) over the app's toolbar, and with 3-button navigation a translucent dark scrim
+ * behind the buttons, or with [gestureNavigation] the thin gesture bar and its back-gesture zones. The GL view cannot draw here (no surface): it is made transparent, so its
  * rectangle ([glRect]) stays see-through for the engine's frame (ComposeScreensMain puts it underneath).
  * Call on the test (UI) thread of a Robolectric test with the device qualifiers already set.
  */
@@ -123,7 +123,7 @@ class PhoneScreen(
         covered = gl.onGlThread { lab.covered }
         snapshot = gl.onGlThread { lab.snapshot() }
         glRect = boundsOf(gl)
-        hintRect = boundsOf(activity.stage!!.hintBox)
+        hintRect = boundsOf(activity.stageLayout!!.hintBox)
         toolbarRect = boundsOf(activity.screen.toolbar)
         bitmap = Bitmap.createBitmap(decor.width, decor.height, Bitmap.Config.ARGB_8888)
         val canvas = Canvas(bitmap)
@@ -241,6 +241,10 @@ class PhoneScreen(
     }
 
     companion object {
+        /** The standard phone the screens are drawn for, portrait, in dp (a Pixel-sized 411 × 914). */
+        const val PHONE_WIDTH_DP = 411
+        const val PHONE_HEIGHT_DP = 914
+
         const val STATUS_DP = 24f
         const val NAVIGATION_DP = 48f
         const val GESTURE_BAR_DP = 24f

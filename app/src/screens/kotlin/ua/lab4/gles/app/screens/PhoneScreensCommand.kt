@@ -26,8 +26,7 @@ import ua.lab4.gles.cli.Size
         "Draws the app's screens as a phone shows them: every mode in portrait and landscape, English and",
         "Ukrainian, and the open workbench, with the engine's frame under the real Android UI.",
         ""
-    ],
-    sortOptions = false
+    ]
 )
 class PhoneScreensCommand : Cli.Tool {
     @Option(names = ["--out"], paramLabel = "DIR", description = ["where the screens go (default out/screens)"])
@@ -36,9 +35,12 @@ class PhoneScreensCommand : Cli.Tool {
     @Option(
         names = ["--device"],
         paramLabel = "WxH",
-        description = ["the phone's portrait size in dp (default 411x914; e.g. 360x640, 600x960)"]
+        description = [
+            "the phone's portrait size in dp (default ${PhoneScreen.PHONE_WIDTH_DP}x${PhoneScreen.PHONE_HEIGHT_DP}; " +
+                "e.g. 360x640, 600x960)"
+        ]
     )
-    var device: Size = Size(DEFAULT_WIDTH, DEFAULT_HEIGHT)
+    var device: Size = Size(PhoneScreen.PHONE_WIDTH_DP, PhoneScreen.PHONE_HEIGHT_DP)
 
     @Option(
         names = ["--font"],
@@ -67,8 +69,6 @@ class PhoneScreensCommand : Cli.Tool {
     }
 
     private companion object {
-        const val DEFAULT_WIDTH = 411
-        const val DEFAULT_HEIGHT = 914
         val DP_SIDES = 240..2000
         val FONT_SCALES = 0.5f..3f
     }

@@ -28,7 +28,9 @@ class ReportScreensRender {
         assumeTrue("run by ./lab4 report --make-screens (-Dlab4.reportScreens.dir)", !path.isNullOrEmpty())
         val dir = File(path!!)
         for (language in listOf("en", "uk")) {
-            RuntimeEnvironment.setQualifiers("$language-w411dp-h914dp-port-xxhdpi")
+            RuntimeEnvironment.setQualifiers(
+                "$language-w${PhoneScreen.PHONE_WIDTH_DP}dp-h${PhoneScreen.PHONE_HEIGHT_DP}dp-port-xxhdpi"
+            )
             val suffix = if (language == "en") "" else "-uk"
             PhoneScreen(Mode.DIFFUSE, false).draw().save(dir, "diffuse-1$suffix", language)
             PhoneScreen(Mode.SPECULAR, false).draw().save(dir, "specular-1$suffix", language)

@@ -13,7 +13,8 @@ import ua.lab4.gles.engine.scene.Mode
  * The screens program's work inside Robolectric's runner (ScreensMain hosts it): every mode's [PhoneScreen] in
  * portrait and landscape at the size and font scale the system properties [DEVICE] and [FONT] name, English and
  * Ukrainian, and the workbench (Pyramid, panel open, a probe on its front face), into the folder [DIR] names.
- * Not a test (surefire does not pick it up by name); does nothing unless [DIR] is set.
+ * Not a test: Maven's surefire does not pick it up by name; Gradle's test task (Android Studio) does, and reports
+ * it skipped, since it does nothing unless [DIR] is set.
  */
 @RunWith(RobolectricTestRunner::class)
 @GraphicsMode(GraphicsMode.Mode.NATIVE)
@@ -22,7 +23,8 @@ class ScreensRun {
     fun `draw every screen`() {
         val dir = System.getProperty(DIR)
         assumeTrue("run by ./lab4 screens", !dir.isNullOrEmpty())
-        val (w, h) = System.getProperty(DEVICE, "411x914").split("x").map { it.toInt() }
+        val (w, h) = System.getProperty(DEVICE, "${PhoneScreen.PHONE_WIDTH_DP}x${PhoneScreen.PHONE_HEIGHT_DP}")
+            .split("x").map { it.toInt() }
         val font = System.getProperty(FONT, "1.0").toFloat()
         for (language in listOf("en", "uk")) {
             for (landscape in listOf(false, true)) {

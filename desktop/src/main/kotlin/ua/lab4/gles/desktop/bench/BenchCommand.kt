@@ -23,8 +23,7 @@ import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_WIDTH
         "the frame against a full-screen pass of the same shader (fill x), and all-highp against the shipped shaders",
         "interleaved frame by frame in one context (highp x). Prints the table and writes FILE.",
         ""
-    ],
-    sortOptions = false
+    ]
 )
 class BenchCommand : Cli.Tool {
     @Option(names = ["--size"], paramLabel = "WxH", description = ["the frame size in pixels (default $PHONE_SIZE)"])

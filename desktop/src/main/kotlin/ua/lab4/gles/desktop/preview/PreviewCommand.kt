@@ -19,8 +19,7 @@ import ua.lab4.gles.cli.Size
         "  " + WorkbenchKeys.SUMMARY + ".",
         "The probe's numbers are printed when it is placed and when they change.",
         ""
-    ],
-    sortOptions = false
+    ]
 )
 class PreviewCommand : Cli.Tool {
     @Option(

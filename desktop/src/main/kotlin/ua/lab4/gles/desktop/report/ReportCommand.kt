@@ -1,21 +1,22 @@
 package ua.lab4.gles.desktop.report
 
 import java.io.File
-import picocli.CommandLine
+import kotlin.system.exitProcess
 import picocli.CommandLine.Command
 import picocli.CommandLine.Mixin
 import picocli.CommandLine.Option
+import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.cli.HelpOption
 
 /**
- * The options of `./lab4 report` (picocli). [toRequest] merges them over the `--config` file (flags win) into a
- * [ReportRequest]; a bad value throws IllegalArgumentException with one line. docs/report/usage.txt is this usage,
- * printed by `./lab4 report --help` without building (ReportUsageTest keeps them equal).
+ * `./lab4 report`'s command line (picocli, the [Cli] convention). [toRequest] merges the options over the
+ * `--config` file (flags win) into a [ReportRequest]; a bad value throws IllegalArgumentException with one line,
+ * which [check] turns into exit 2. [run] writes the report; a missing tool (pandoc, LibreOffice for --pdf) is one
+ * line on stderr and exit 1. docs/report/usage.txt is this usage, printed by `./lab4 report --help` without
+ * building (ReportUsageTest keeps them equal).
  */
 @Command(
     name = "./lab4 report",
-    sortOptions = false,
-    usageHelpWidth = 100,
     description = [
         "Writes DIR/report.docx (and report.pdf with --pdf): the title page, the task with each mode's formulas, " +
             "the chosen source texts, the phone screens with their parameters, the conclusions (prompts for your own " +
@@ -23,7 +24,7 @@ import ua.lab4.gles.cli.HelpOption
             "spacing, margins and captions as in ДСТУ 3008. A field left out prints a line to fill in by hand."
     ]
 )
-class ReportCommand {
+class ReportCommand : Cli.Tool {
     @Option(names = ["--name"], paramLabel = "NAME", description = ["the student: Прізвище І. Б."])
     var name: String? = null
 
@@ -107,8 +108,23 @@ class ReportCommand {
 
     private fun String?.clean() = this?.trim()?.takeIf { it.isNotEmpty() }
 
+    private lateinit var request: ReportRequest
+
+    override fun check() {
+        request = toRequest()
+    }
+
+    override fun run() {
+        try {
+            Report.write(request).forEach { println("wrote $it") }
+        } catch (e: MissingToolException) {
+            System.err.println("lab4 report: ${e.message}")
+            exitProcess(1)
+        }
+    }
+
     companion object {
         /** The usage text (what `--help` prints). */
-        fun usage(): String = CommandLine(ReportCommand()).getUsageMessage(CommandLine.Help.Ansi.OFF)
+        fun usage(): String = Cli.usage(ReportCommand())
     }
 }

@@ -27,8 +27,7 @@ import ua.lab4.gles.engine.scene.Mode
         "Workbench values apply after --preset; --ka, --kd, --ks and --shininess each switch their term on, --kq",
         "switches F(D) on above 0 and off at 0 (the app's sliders and the preview's keys do the same).",
         ""
-    ],
-    sortOptions = false
+    ]
 )
 class ShotsCommand : Cli.Tool {
     @Option(names = ["--out"], paramLabel = "DIR", description = ["the folder of the pictures (default out/shots)"])

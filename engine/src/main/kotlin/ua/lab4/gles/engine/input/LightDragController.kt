@@ -83,7 +83,7 @@ public class LightDragController(
     }
 
     public companion object {
-        /** Units of height per full-screen vertical two-finger drag. */
+        /** Units of height per full-screen vertical adjust drag (two fingers, or one in the edge strip). */
         public const val DEFAULT_HEIGHT_PER_SCREEN: Float = 3f
     }
 }

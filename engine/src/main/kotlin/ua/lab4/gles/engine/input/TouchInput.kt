@@ -7,16 +7,16 @@ package ua.lab4.gles.engine.input
  * Mutable and reused by LightingLab: no allocation per touch.
  */
 internal class TouchInput {
-    public var x: Float = 0f
-    public var y: Float = 0f
-    public var pointerCount: Int = 0
-    public var adjusts: Boolean = false
-    public var width: Int = 1
-    public var height: Int = 1
+    var x: Float = 0f
+    var y: Float = 0f
+    var pointerCount: Int = 0
+    var adjusts: Boolean = false
+    var width: Int = 1
+    var height: Int = 1
 
     /** Sets every field at once; returns this. */
     @Suppress("LongParameterList")
-    public fun set(x: Float, y: Float, pointerCount: Int, adjusts: Boolean, width: Int, height: Int): TouchInput {
+    fun set(x: Float, y: Float, pointerCount: Int, adjusts: Boolean, width: Int, height: Int): TouchInput {
         this.x = x
         this.y = y
         this.pointerCount = pointerCount

@@ -96,7 +96,7 @@ public class LightingLab {
     }
 
     /**
-     * The app now draws over [right] pixels at the right edge and [bottom] at the bottom (edge strip, hint); the
+     * The app now draws over [right] pixels at the right edge and [bottom] at the bottom (the height control, the hint, an open panel); the
      * start views are refitted to the rest. Non-finite or negative values count as 0. Returns true when it changed.
      */
     public fun cover(right: Float, bottom: Float): Boolean {

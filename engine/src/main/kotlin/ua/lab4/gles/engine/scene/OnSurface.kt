@@ -47,7 +47,7 @@ internal object OnSurface {
         return u >= -EDGE && w >= -EDGE && u + w <= 1.0 + EDGE
     }
 
-    /** Largest distance from the triangle's plane, world units (a float hit is ~1e-6 off). */
+    /** Largest distance from the triangle's plane, object units (a float hit is ~1e-6 off). */
     private const val DISTANCE = 1e-4
 
     /** How far outside the edges, as a fraction of the triangle (barycentric). */

@@ -6,11 +6,11 @@ import java.io.File
  * A module's packages as a one-way stack: each package directly under [base] has a [rank], and its files may refer
  * only to packages of a LOWER rank, never to one beside or above it, so no two packages import each other. The root
  * package is `""`: it may hold code only when [rank] gives it a place. Read from the source text (imports and fully
- * qualified references `base.<package>.`), so it needs no compiler. Used by the package-stack tests of the engine,
- * the app and the desktop.
+ * qualified references: `base.<package>.` names a package, `base.<Type>` the root package), so it needs no
+ * compiler. Used by the package-stack tests of the engine, the app and the desktop.
  */
 public class PackageStack(private val base: String, private val rank: Map<String, Int>) {
-    private val reference = Regex(Regex.escape("$base.") + """([a-z]+)\.""")
+    private val reference = Regex(Regex.escape("$base.") + """(?:([a-z]+)\.|[A-Z])""")
 
     /**
      * Everything wrong with [module]'s main sources: packages the stack does not name or names but that do not
@@ -35,7 +35,11 @@ public class PackageStack(private val base: String, private val rank: Map<String
             }
             val used = reference.findAll(file.readText()).map { it.groupValues[1] }.toSet() - pkg
             for (other in used.sorted()) {
-                if ((rank[other] ?: Int.MAX_VALUE) >= own) problems += "${file.name} (${label(pkg)}) uses $other"
+                if ((rank[other] ?: Int.MAX_VALUE) >=
+                    own
+                ) {
+                    problems += "${file.name} (${label(pkg)}) uses ${label(other)}"
+                }
             }
         }
         return problems

@@ -13,7 +13,8 @@ import org.w3c.dom.Element
 /**
  * The Gradle files (for Android Studio, not run here) and the Maven build (run here) must agree on modules,
  * source folders, SDK levels, library versions and each module's libraries, modules included. Fails naming what
- * differs. Maven-only modules live under tools/ (this check, Android Lint's runner) and have no Gradle twin.
+ * differs. Maven-only modules live under tools/ (this check) and have no Gradle twin; tools/android-lint is not a
+ * module, only a pom that `./lab4 lint` resolves Android Lint with.
  */
 class BuildConsistencyTest {
     private val root = File(System.getProperty("lab4.rootDir") ?: "../..").canonicalFile
@@ -41,7 +42,8 @@ class BuildConsistencyTest {
 
     @Test
     fun `the catalog is valid TOML`() {
-        // Gradle refuses a catalog with a duplicate key ("Invalid TOML catalog definition"), Android Studio with it
+        // Gradle refuses a catalog with a duplicate key ("Invalid TOML catalog definition"), so Android Studio could
+        // not even open the project
         assertEquals(emptyList<String>(), toml.errors().map { it.toString() }, "gradle/libs.versions.toml")
     }
 
@@ -146,6 +148,17 @@ class BuildConsistencyTest {
                 )
             }
             assertEquals(mavenModuleDeps(deps), gradleModuleDeps(build), "$m: its dependencies on other modules")
+            // and back: every library the Gradle file names is one the pom has (Maven takes JUnit's BOM from the
+            // parent pom and finds the platform launcher itself; Gradle needs both named)
+            val inPom = deps.map { "${it.text("groupId")}:${it.text("artifactId")}" }.toSet()
+            val accessors = Regex("""\blibs\.((?!plugins\.)[a-z0-9]+(?:\.[a-z0-9]+)*)""").findAll(build)
+                .map { it.groupValues[1] }.toSet()
+            for (accessor in accessors - GRADLE_ONLY) {
+                val alias = libraries.keySet().firstOrNull { it.replace('-', '.') == accessor }
+                    ?: error("$m/build.gradle.kts: libs.$accessor is not in libs.versions.toml")
+                val coordinates = libraries.getString("$alias.module")!!
+                assertTrue(coordinates in inPom, "$m: Gradle uses $coordinates (libs.$accessor), $m/pom.xml does not")
+            }
         }
     }
 
@@ -253,6 +266,7 @@ class BuildConsistencyTest {
     private companion object {
         const val GROUP = "ua.lab4.gles"
         const val TEST_FIXTURES = "src/testFixtures/kotlin"
+        val GRADLE_ONLY = setOf("junit.bom", "junit.platform.launcher")
     }
 
     private fun version(v: String): List<Int> = v.split('.').map { it.toInt() }
