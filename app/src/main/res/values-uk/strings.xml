@@ -2,8 +2,8 @@
 <resources>
     <string name="hint_light">Рух пальцем: перемістити світло. Вгору/вниз на регуляторі висоти справа (або двома пальцями): підняти чи опустити його.</string>
     <string name="hint_nine_cubes">Вліво/вправо: поворот. Вгору/вниз: політ вперед/назад. Вгору/вниз на регуляторі нахилу справа (або двома пальцями): нахил.</string>
-    <string name="strip_height">висота</string>
-    <string name="strip_pitch">нахил</string>
+    <string name="height_label">висота</string>
+    <string name="pitch_label">нахил</string>
     <string name="no_gles3">Цей пристрій не підтримує OpenGL ES 3, без якого Lab4_GLES не може показувати сцени.</string>
     <string name="render_failed_shaders">Не вдалося скомпілювати шейдери на цьому пристрої:\n%1$s</string>
     <string name="render_failed_gl">Виклик OpenGL ES завершився помилкою під час малювання:\n%1$s</string>

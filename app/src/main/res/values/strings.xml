@@ -9,8 +9,8 @@
     <string name="mode_nine_cubes" translatable="false">Nine Cubes</string>
     <string name="hint_light">Drag: move the light. Drag up/down on the height control at the right (or with two fingers): raise or lower it.</string>
     <string name="hint_nine_cubes">Drag left/right: turn. Drag up/down: fly forward/back. Drag up/down on the pitch control at the right (or with two fingers): pitch.</string>
-    <string name="strip_height">height</string>
-    <string name="strip_pitch">pitch</string>
+    <string name="height_label">height</string>
+    <string name="pitch_label">pitch</string>
     <string name="no_gles3">This device does not support OpenGL ES 3, which Lab4_GLES needs to draw its scenes.</string>
     <string name="render_failed_shaders">The shaders could not be built on this device:\n%1$s</string>
     <string name="render_failed_gl">An OpenGL ES call failed while drawing:\n%1$s</string>

@@ -5,7 +5,9 @@ import ua.lab4.gles.engine.scene.Mode
 
 /**
  * What the UI asks of the engine. [LabSurfaceView] implements it by carrying each call to the GL thread
- * (GLSurfaceView.queueEvent), the one way the UI reaches the engine. Call on the UI thread only.
+ * (GLSurfaceView.queueEvent), the one way the UI changes the engine. (The UI reads the lab only while the screen is
+ * put together, before the GL thread starts; afterwards it learns of changes through GlEvents and ProbeReadout.)
+ * Call on the UI thread only.
  */
 interface LabCommands {
     /** Shows [mode] (ends any gesture). */

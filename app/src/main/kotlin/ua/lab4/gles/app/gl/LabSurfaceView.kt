@@ -39,6 +39,9 @@ class LabSurfaceView(
     /** Where the GL thread leaves the vector probe's numbers; [GlEvents.onProbeChanged] says when to read them. */
     val probeReadout = ProbeReadout { delay -> postDelayed(readProbe, delay) }
 
+    /** The modes whose scene animates (Pyramid), read once here, so the UI thread never reads the lab again. */
+    private val animatingModes: Set<Mode> = engine.lab.scenes.filterValues { it.animates }.keys.toSet()
+
     /** The snapshot taken when the view paused, for a save that cannot reach the GL thread (written there). */
     @Volatile
     private var pausedSnapshot: LabSnapshot = engine.lab.snapshot()
@@ -53,6 +56,7 @@ class LabSurfaceView(
         private set
 
     init {
+        val startMode = engine.lab.mode // read before the GL thread starts
         setEGLContextClientVersion(3)
         setEGLConfigChooser(EglConfigChooser { sizes -> post { events.onNoSurfaceFormat(sizes) } })
         preserveEGLContextOnPause = true
@@ -63,7 +67,7 @@ class LabSurfaceView(
                 requestRender()
             }
         )
-        followMode(engine.lab.mode)
+        followMode(startMode) // after setRenderer, which renderMode needs
     }
 
     override fun showMode(mode: Mode) {
@@ -205,7 +209,7 @@ class LabSurfaceView(
 
     /** Render mode, keep-screen-on and the frame-rate wish for [mode]. UI thread. */
     private fun followMode(mode: Mode) {
-        val animates = engine.lab.scenes.getValue(mode).animates
+        val animates = animatingModes.contains(mode)
         renderMode = if (animates) RENDERMODE_CONTINUOUSLY else RENDERMODE_WHEN_DIRTY
         keepScreenOn = animates
         wantedFrameRate = if (animates) ANIMATION_FPS else 0f

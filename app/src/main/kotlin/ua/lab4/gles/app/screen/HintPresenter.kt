@@ -67,7 +67,7 @@ class HintPresenter(
 
     /** The mode's label on the height control. */
     fun showMode(mode: Mode) {
-        heightControl.label = context.getString(ModeUi.of(mode).stripLabel)
+        heightControl.label = context.getString(ModeUi.of(mode).heightLabel)
     }
 
     /** After a change in [mode]: the light's height (world units) or the camera's pitch (degrees), for TalkBack. */

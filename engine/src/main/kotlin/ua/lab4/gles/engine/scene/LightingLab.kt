@@ -234,16 +234,3 @@ public class LightingLab {
         }
     }
 }
-
-/**
- * The saved state of a [LightingLab]: the mode, each scene's [Scene.saveState], its workbench controls
- * ([LightingControls.toFloats]) and probe ([VectorProbe.saveState]), and the probe switch. Modes missing from a map
- * keep what they have.
- */
-public data class LabSnapshot(
-    val mode: Mode,
-    val sceneStates: Map<Mode, FloatArray>,
-    val controls: Map<Mode, FloatArray> = emptyMap(),
-    val probes: Map<Mode, FloatArray> = emptyMap(),
-    val probing: Boolean = false
-)
