@@ -7,7 +7,7 @@ import org.junit.jupiter.api.Test
 import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.desktop.bench.BenchCommand
 import ua.lab4.gles.desktop.preview.PreviewCommand
-import ua.lab4.gles.desktop.screens.ScreensCommand
+import ua.lab4.gles.desktop.screens.ComposeScreensCommand
 
 /** bench, preview and the screen composer follow the one convention: help exit 0, a bad argument one line exit 2. */
 class CliConventionTest {
@@ -27,8 +27,8 @@ class CliConventionTest {
         assertRejected(BenchCommand(), "--fast")
         assertRejected(PreviewCommand(), "--size", "540")
         assertRejected(PreviewCommand(), "extra")
-        assertRejected(ScreensCommand())
-        assertRejected(ScreensCommand(), "/no/such/folder", "out")
+        assertRejected(ComposeScreensCommand())
+        assertRejected(ComposeScreensCommand(), "/no/such/folder", "out")
     }
 
     @Test

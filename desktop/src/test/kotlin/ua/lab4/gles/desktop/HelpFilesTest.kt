@@ -8,7 +8,7 @@ import org.junit.jupiter.params.provider.ValueSource
 import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.desktop.bench.BenchCommand
 import ua.lab4.gles.desktop.preview.PreviewCommand
-import ua.lab4.gles.desktop.screens.ScreensCommand
+import ua.lab4.gles.desktop.screens.ComposeScreensCommand
 import ua.lab4.gles.desktop.shots.ShotsCommand
 
 /**
@@ -28,7 +28,7 @@ class HelpFilesTest {
     }
 
     @ParameterizedTest
-    @ValueSource(strings = ["shots", "bench", "preview", "screens"])
+    @ValueSource(strings = ["shots", "bench", "preview", "compose-screens"])
     fun `the committed help file is the tool's --help`(tool: String) {
         val usage = Cli.usage(TOOLS.getValue(tool)())
         val file = File(helpDir, "$tool.txt")
@@ -43,7 +43,7 @@ class HelpFilesTest {
             "shots" to ::ShotsCommand,
             "bench" to ::BenchCommand,
             "preview" to ::PreviewCommand,
-            "screens" to ::ScreensCommand
+            "compose-screens" to ::ComposeScreensCommand
         )
     }
 }

@@ -4,5 +4,5 @@ package ua.lab4.gles.desktop.screens
 
 import ua.lab4.gles.cli.Cli
 
-/** `./lab4 screens`, step 2: [ScreensCommand]'s folders, then [composeScreens]. */
-fun main(args: Array<String>) = Cli.main(ScreensCommand(), args)
+/** `./lab4 screens`, step 2: [ComposeScreensCommand]'s folders, then [composeScreens]. */
+fun main(args: Array<String>) = Cli.main(ComposeScreensCommand(), args)

@@ -19,7 +19,7 @@ import ua.lab4.gles.cli.HelpOption
         ""
     ]
 )
-class ScreensCommand : Cli.Tool {
+class ComposeScreensCommand : Cli.Tool {
     @Parameters(index = "0", paramLabel = "UI_DIR", description = ["the UI pictures and specs of step 1"])
     lateinit var uiDir: File
 
