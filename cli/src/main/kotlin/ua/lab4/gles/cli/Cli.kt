@@ -1,5 +1,6 @@
 package ua.lab4.gles.cli
 
+import java.io.ByteArrayOutputStream
 import java.io.PrintStream
 import java.io.PrintWriter
 import java.io.StringWriter
@@ -60,6 +61,19 @@ object Cli {
             BAD_ARGUMENT
         }
     }
+
+    /** What [parse] did with a command line: its exit code (null: the tool would run) and what it printed. */
+    class Parsed(val exitCode: Int?, val stdout: String, val stderr: String)
+
+    /** [parse] with what it prints captured rather than printed, as the tool's `main` would see it (tests use it). */
+    fun parseCaptured(tool: Tool, vararg args: String): Parsed {
+        val out = ByteArrayOutputStream()
+        val err = ByteArrayOutputStream()
+        val code = parse(tool, arrayOf(*args), PrintStream(out, true, UTF8), PrintStream(err, true, UTF8))
+        return Parsed(code, out.toString(UTF8), err.toString(UTF8))
+    }
+
+    private const val UTF8 = "UTF-8"
 
     /** [tool]'s usage text, as `--help` prints it (no colours, [USAGE_WIDTH] columns). */
     fun usage(tool: Tool): String {

@@ -6,7 +6,10 @@ import org.joml.Vector3fc
 // The value types the tools' options share, each parsed in one place (picocli calls Size.parse and the
 // others through Cli); a malformed value throws IllegalArgumentException with the expected form.
 
-/** A size `WxH` in whole units (pixels for pictures and windows, dp for `./lab4 screens --device`), each side [MIN]..[MAX]. */
+/**
+ * A size `WxH` in whole units (pixels for pictures and windows, dp for `./lab4 screens --device`), each side
+ * [MIN]..[MAX].
+ */
 data class Size(val width: Int, val height: Int) {
     init {
         require(width in MIN..MAX && height in MIN..MAX) { "a size wants WxH with each side $MIN-$MAX" }

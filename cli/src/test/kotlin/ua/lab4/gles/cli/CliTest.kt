@@ -1,7 +1,5 @@
 package ua.lab4.gles.cli
 
-import java.io.ByteArrayOutputStream
-import java.io.PrintStream
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertThrows
@@ -33,23 +31,14 @@ class CliTest {
         }
     }
 
-    private class Result(val code: Int?, val out: String, val err: String)
-
-    private fun parse(tool: Cli.Tool, vararg args: String): Result {
-        val out = ByteArrayOutputStream()
-        val err = ByteArrayOutputStream()
-        val code = Cli.parse(tool, arrayOf(*args), PrintStream(out, true, "UTF-8"), PrintStream(err, true, "UTF-8"))
-        return Result(code, out.toString("UTF-8"), err.toString("UTF-8"))
-    }
-
     @Test
     fun `--help and -h print the usage on stdout and exit 0`() {
         for (flag in listOf("--help", "-h")) {
-            val result = parse(Demo(), flag)
-            assertEquals(0, result.code)
-            assertEquals(Cli.usage(Demo()), result.out)
-            assertTrue(result.out.startsWith("Usage: ./lab4 demo [--size WxH] [--count N]"), result.out)
-            assertEquals("", result.err)
+            val result = Cli.parseCaptured(Demo(), flag)
+            assertEquals(0, result.exitCode)
+            assertEquals(Cli.usage(Demo()), result.stdout)
+            assertTrue(result.stdout.startsWith("Usage: ./lab4 demo [--size WxH] [--count N]"), result.stdout)
+            assertEquals("", result.stderr)
         }
     }
 
@@ -65,18 +54,18 @@ class CliTest {
         )
         for ((args, says) in bad) {
             val what = args.joinToString(" ")
-            val result = parse(Demo(), *args)
-            assertEquals(Cli.BAD_ARGUMENT, result.code, what)
-            assertEquals(1, result.err.trimEnd().lines().size, "$what: ${result.err}")
-            assertTrue(result.err.contains(says), "$what: ${result.err}")
-            assertEquals("", result.out, what)
+            val result = Cli.parseCaptured(Demo(), *args)
+            assertEquals(Cli.BAD_ARGUMENT, result.exitCode, what)
+            assertEquals(1, result.stderr.trimEnd().lines().size, "$what: ${result.stderr}")
+            assertTrue(result.stderr.contains(says), "$what: ${result.stderr}")
+            assertEquals("", result.stdout, what)
         }
     }
 
     @Test
     fun `good arguments are taken and the tool is left to run`() {
         val demo = Demo()
-        assertNull(parse(demo, "--size", "320X640", "--count", "3").code)
+        assertNull(Cli.parseCaptured(demo, "--size", "320X640", "--count", "3").exitCode)
         assertEquals(Size(320, 640), demo.size)
         assertEquals(3, demo.count)
         assertEquals(false, demo.ran, "parse does not run the tool")

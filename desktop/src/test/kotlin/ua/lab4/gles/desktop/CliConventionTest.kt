@@ -12,7 +12,7 @@ import ua.lab4.gles.desktop.screens.ComposeScreensCommand
 /** bench, preview and the screen composer follow the one convention: help exit 0, a bad argument one line exit 2. */
 class CliConventionTest {
     private fun assertRejected(tool: Cli.Tool, vararg args: String) {
-        val result = parseCli(tool, *args)
+        val result = Cli.parseCaptured(tool, *args)
         val what = "${tool::class.simpleName} ${args.joinToString(" ")}"
         assertEquals(Cli.BAD_ARGUMENT, result.exitCode, what)
         assertEquals(1, result.stderr.trimEnd().lines().size, "$what: ${result.stderr}")
@@ -34,17 +34,17 @@ class CliConventionTest {
     @Test
     fun `good arguments are taken`() {
         val bench = BenchCommand()
-        assertNull(parseCli(bench, "--size", "320X640", "--frames", "5").exitCode)
+        assertNull(Cli.parseCaptured(bench, "--size", "320X640", "--frames", "5").exitCode)
         assertEquals(320 to 640, bench.request().width to bench.request().height)
         assertEquals(5, bench.request().frames)
         val preview = PreviewCommand()
-        assertNull(parseCli(preview, "--size", "800x600").exitCode)
+        assertNull(Cli.parseCaptured(preview, "--size", "800x600").exitCode)
         assertEquals(800, preview.size.width)
     }
 
     @Test
     fun `-h is --help`() {
-        val result = parseCli(BenchCommand(), "-h")
+        val result = Cli.parseCaptured(BenchCommand(), "-h")
         assertEquals(0, result.exitCode)
         assertTrue(result.stdout.startsWith("Usage: ./lab4 bench"), result.stdout)
     }

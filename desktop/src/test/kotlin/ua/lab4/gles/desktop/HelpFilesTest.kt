@@ -35,7 +35,7 @@ class HelpFilesTest {
         if (System.getProperty("lab4.updateHelp") == "true") file.writeText(usage)
         assertTrue(file.isFile, "$file missing: run with -Dlab4.updateHelp=true")
         assertEquals(usage, file.readText(), "$file is stale: run with -Dlab4.updateHelp=true")
-        assertEquals(usage, parseCli(TOOLS.getValue(tool)(), "--help").stdout, "--help prints the same")
+        assertEquals(usage, Cli.parseCaptured(TOOLS.getValue(tool)(), "--help").stdout, "--help prints the same")
     }
 
     private companion object {

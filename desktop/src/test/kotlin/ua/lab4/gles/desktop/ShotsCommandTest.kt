@@ -59,7 +59,7 @@ class ShotsCommandTest {
 
     @Test
     fun `--help is the usage on stdout with exit 0`() {
-        val result = parseCli(ShotsCommand(), "--help")
+        val result = Cli.parseCaptured(ShotsCommand(), "--help")
         assertEquals(0, result.exitCode)
         assertTrue(result.stdout.startsWith("Usage: ./lab4 shots"), result.stdout)
         assertTrue(result.stdout.contains("--shininess=P"), result.stdout)
@@ -90,7 +90,7 @@ class ShotsCommandTest {
             arrayOf("--probe", "-1,4"),
             arrayOf("--size", "100x100", "--probe", "100,5")
         )) {
-            val result = parseCli(ShotsCommand(), *args)
+            val result = Cli.parseCaptured(ShotsCommand(), *args)
             val what = args.joinToString(" ")
             assertEquals(Cli.BAD_ARGUMENT, result.exitCode, what)
             assertEquals(1, result.stderr.trimEnd().lines().size, "$what: one line: ${result.stderr}")
@@ -101,6 +101,6 @@ class ShotsCommandTest {
 
     @Test
     fun `a good command line runs`() {
-        assertNull(parseCli(ShotsCommand(), "--mode", "diffuse", "--ka", "0.3").exitCode)
+        assertNull(Cli.parseCaptured(ShotsCommand(), "--mode", "diffuse", "--ka", "0.3").exitCode)
     }
 }

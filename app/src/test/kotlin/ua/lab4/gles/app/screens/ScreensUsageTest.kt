@@ -1,8 +1,6 @@
 package ua.lab4.gles.app.screens
 
-import java.io.ByteArrayOutputStream
 import java.io.File
-import java.io.PrintStream
 import org.junit.Assert.assertEquals
 import org.junit.Assert.assertNull
 import org.junit.Test
@@ -19,21 +17,12 @@ class ScreensUsageTest {
         it.parentFile.isDirectory
     }
 
-    private class Parsed(val exitCode: Int?, val stdout: String, val stderr: String)
-
-    private fun parse(command: PhoneScreensCommand, vararg args: String): Parsed {
-        val out = ByteArrayOutputStream()
-        val err = ByteArrayOutputStream()
-        val code = Cli.parse(command, arrayOf(*args), PrintStream(out, true, "UTF-8"), PrintStream(err, true, "UTF-8"))
-        return Parsed(code, out.toString("UTF-8"), err.toString("UTF-8"))
-    }
-
     @Test
     fun `the committed help is the program's own usage`() {
         val usage = Cli.usage(PhoneScreensCommand())
         if (System.getProperty("lab4.updateHelp") == "true") helpFile.writeText(usage)
         assertEquals("$helpFile is stale: run with -Dlab4.updateHelp=true", usage, helpFile.readText())
-        val help = parse(PhoneScreensCommand(), "--help")
+        val help = Cli.parseCaptured(PhoneScreensCommand(), "--help")
         assertEquals(0, help.exitCode)
         assertEquals(usage, help.stdout)
     }
@@ -46,7 +35,7 @@ class ScreensUsageTest {
             arrayOf("--device", "100x100"),
             arrayOf("--device", "tall")
         )) {
-            val result = parse(PhoneScreensCommand(), *args)
+            val result = Cli.parseCaptured(PhoneScreensCommand(), *args)
             val what = args.joinToString(" ")
             assertEquals(what, Cli.BAD_ARGUMENT, result.exitCode)
             assertEquals("$what: ${result.stderr}", 1, result.stderr.trimEnd().lines().size)
@@ -57,7 +46,7 @@ class ScreensUsageTest {
     @Test
     fun `good arguments are taken`() {
         val command = PhoneScreensCommand()
-        assertNull(parse(command, "--out", "x", "--device", "360x640", "--font", "2").exitCode)
+        assertNull(Cli.parseCaptured(command, "--out", "x", "--device", "360x640", "--font", "2").exitCode)
         assertEquals(File("x"), command.out)
         assertEquals(360 to 640, command.device.width to command.device.height)
         assertEquals(2f, command.font)
