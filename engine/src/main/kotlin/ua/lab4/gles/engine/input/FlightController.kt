@@ -30,10 +30,11 @@ public class FlightController(
         if (!sample.adjusts) {
             camera.turn(dx / w * yawPerScreenWidth)
             camera.move(-dy / h * distancePerScreenHeight)
-        } else {
-            camera.tilt(-dy / h * pitchPerScreenHeight)
+            return dx != 0f || dy != 0f
         }
-        return dx != 0f || dy != 0f
+        val pitch = camera.pitch
+        camera.tilt(-dy / h * pitchPerScreenHeight)
+        return camera.pitch != pitch // an adjust drag only pitches: sideways, or at the limit, nothing moves
     }
 
     /** Ends the current gesture (mode switch): the next touch starts afresh and moves nothing. */
