@@ -7,10 +7,10 @@ import ua.lab4.gles.engine.scene.LabSnapshotCodec
 import ua.lab4.gles.engine.scene.LightingLab
 
 /**
- * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch), the animation time (Double
- * seconds) and whether the workbench panel is open into a Bundle and reads them back (rotation, process death): the
- * one home of the activity's saved state. The snapshot's entries are the engine's [LabSnapshotCodec] ones, each key
- * prefixed with `lab4.`; the app's own two keys are `lab4.ui.*`, which no codec key is. Garbage read back is bounded by the engine
+ * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch), the animation time (Double seconds) and
+ * whether the workbench panel is open into a Bundle and reads them back (rotation, process death): the one home of the
+ * activity's saved state. The snapshot's entries are the engine's [LabSnapshotCodec] ones, each key prefixed with
+ * `lab4.`; the app's own two keys are `lab4.ui.*`, which no codec key is. Garbage read back is bounded by the engine
  * (AnimationClock.restore, Scene.restoreState).
  */
 object LabStateBundle {

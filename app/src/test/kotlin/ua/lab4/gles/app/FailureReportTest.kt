@@ -21,9 +21,10 @@ import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.testing.RecordingGl
 
 /**
- * GL failures reach the screen: the renderer reports a change of the engine's failure after onSurfaceCreated AND
- * after every frame (once per change, null when drawing works again, with or without a new surface); the failing frame is the error
- * colour; the hint tells "shaders could not be built" from "a GL call failed" and clears when drawing works again.
+ * GL failures reach the screen: the renderer reports a change of the engine's failure after onSurfaceCreated AND after
+ * every frame (once per change, null when drawing works again, with or without a new surface); the failing frame is the
+ * error colour; the hint tells "shaders could not be built" from "a GL call failed" and clears when drawing works
+ * again.
  */
 @RunWith(RobolectricTestRunner::class)
 class FailureReportTest {

@@ -26,7 +26,9 @@ import ua.lab4.gles.engine.scene.Mode
 @RunWith(RobolectricTestRunner::class)
 @GraphicsMode(GraphicsMode.Mode.NATIVE)
 class ScreenLayoutTest {
-    /** The engine as [s] shows it: framed at the GL view's size and covered edges, in its mode, at the Pyramid's time. */
+    /**
+     * The engine as [s] shows it: framed at the GL view's size and covered edges, in its mode, at the Pyramid's time.
+     */
     private fun labOf(s: PhoneScreen) = LightingLab().apply {
         resize(s.glRect.width(), s.glRect.height())
         cover(s.covered.right, s.covered.bottom)

@@ -14,12 +14,12 @@ import ua.lab4.gles.engine.scene.Mode
 
 /**
  * The stage under the toolbar, put together once when the device has OpenGL ES 3, and kept in step: the [glView]
- * ([GlStartup] makes it, drawing [lab] with [clock]; its [GlEvents] come here), over it the [workbench] (the UI copy of the mode, the probe switch and the controls, showing its panel), the
- * [HeightControl] and the hint, placed by the [layout] in the [screen]; [HintPresenter] keeps the hint current. It
- * shows a mode, opens and closes the panel (on Android 13+ with Back closing it first, [PanelBackCallback]) and hands
- * each of the GL view's [GlEvents] to the part it concerns. [onChanged] is called after each change the hint follows
- * (the mode, the controls, the probe switch or its numbers, the panel, the stage's shape), once the hint has.
- * UI thread only.
+ * ([GlStartup] makes it, drawing [lab] with [clock]; its [GlEvents] come here), over it the [workbench] (the UI copy of
+ * the mode, the probe switch and the controls, showing its panel), the [HeightControl] and the hint, placed by the
+ * [layout] in the [screen]; [HintPresenter] keeps the hint current. It shows a mode, opens and closes the panel (on
+ * Android 13+ with Back closing it first, [PanelBackCallback]) and hands each of the GL view's [GlEvents] to the part
+ * it concerns. [onChanged] is called after each change the hint follows (the mode, the controls, the probe switch or
+ * its numbers, the panel, the stage's shape), once the hint has. UI thread only.
  */
 class StageController(
     activity: Activity,

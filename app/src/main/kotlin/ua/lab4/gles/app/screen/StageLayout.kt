@@ -172,7 +172,9 @@ class StageLayout(
         /** The panel's usable minimum (height in portrait, width in landscape) where the scene keeps enough. */
         const val PANEL_MIN_DP = 160f
 
-        /** Air between the height control and the right edge or the back gesture's zone (twice this above and below). */
+        /**
+         * Air between the height control and the right edge or the back gesture's zone (twice this above and below).
+         */
         const val GAP_DP = 4f
     }
 }

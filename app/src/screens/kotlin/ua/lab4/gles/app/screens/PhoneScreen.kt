@@ -20,13 +20,13 @@ import ua.lab4.gles.engine.scene.LabSnapshotCodec
 import ua.lab4.gles.engine.scene.Mode
 
 /**
- * One phone screen drawn by the real framework (Robolectric's native graphics): MainActivity in [mode], laid out
- * with the system bars' insets dispatched as Android 15+ does for an edge-to-edge app, the decor view drawn into a
- * Bitmap, then the bars painted over it the way the system draws them: a transparent status bar (light icons,
- * drawn as a clock and a battery) over the app's toolbar, and with 3-button navigation a translucent dark scrim
- * behind the buttons, or with [gestureNavigation] the thin gesture bar and its back-gesture zones. The GL view cannot draw here (no surface): it is made transparent, so its
- * rectangle ([glRect]) stays see-through for the engine's frame (ComposeScreensMain puts it underneath).
- * Call on the test (UI) thread of a Robolectric test with the device qualifiers already set.
+ * One phone screen drawn by the real framework (Robolectric's native graphics): MainActivity in [mode], laid out with
+ * the system bars' insets dispatched as Android 15+ does for an edge-to-edge app, the decor view drawn into a Bitmap,
+ * then the bars painted over it the way the system draws them: a transparent status bar (light icons, drawn as a clock
+ * and a battery) over the app's toolbar, and with 3-button navigation a translucent dark scrim behind the buttons, or
+ * with [gestureNavigation] the thin gesture bar and its back-gesture zones. The GL view cannot draw here (no surface):
+ * it is made transparent, so its rectangle ([glRect]) stays see-through for the engine's frame (ComposeScreensMain puts
+ * it underneath). Call on the test (UI) thread of a Robolectric test with the device qualifiers already set.
  */
 class PhoneScreen(
     val mode: Mode,

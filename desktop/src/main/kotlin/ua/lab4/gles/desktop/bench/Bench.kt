@@ -12,7 +12,9 @@ import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
-/** What `./lab4 bench` measures: frames of [width] × [height] pixels, [frames] steady frames a figure, JSON to [out]. */
+/**
+ * What `./lab4 bench` measures: frames of [width] × [height] pixels, [frames] steady frames a figure, JSON to [out].
+ */
 data class BenchRequest(
     val width: Int = HeadlessRenderer.PHONE_WIDTH,
     val height: Int = HeadlessRenderer.PHONE_HEIGHT,

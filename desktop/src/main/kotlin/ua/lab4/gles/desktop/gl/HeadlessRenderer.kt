@@ -16,7 +16,9 @@ class HeadlessRenderer(
     val height: Int,
     highPrecision: Boolean = false,
     checked: Boolean = true,
-    /** The light point's size in pixels ([ua.lab4.gles.engine.render.LightPoint]: the app passes 10 dp for its screen). */
+    /**
+     * The light point's size in pixels ([ua.lab4.gles.engine.render.LightPoint]: the app passes 10 dp for its screen).
+     */
     lightPointPixels: Float = ua.lab4.gles.engine.render.LightPoint.MIN_PIXELS,
     counting: Boolean = false
 ) : AutoCloseable {

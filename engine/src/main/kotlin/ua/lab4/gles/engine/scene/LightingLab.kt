@@ -96,8 +96,9 @@ public class LightingLab {
     }
 
     /**
-     * The app now draws over [right] pixels at the right edge and [bottom] at the bottom (the height control, the hint, an open panel); the
-     * start views are refitted to the rest. Non-finite or negative values count as 0. Returns true when it changed.
+     * The app now draws over [right] pixels at the right edge and [bottom] at the bottom (the height control, the hint,
+     * an open panel); the start views are refitted to the rest. Non-finite or negative values count as 0. Returns true
+     * when it changed.
      */
     public fun cover(right: Float, bottom: Float): Boolean {
         val new = CoveredEdges(
