@@ -2,9 +2,13 @@ package ua.lab4.gles.engine.input
 
 import org.joml.Matrix4fc
 import org.joml.Vector3f
+import org.joml.Vector3fc
+import ua.lab4.gles.engine.lighting.LightingVariant
 
 /**
- * Moves a point light with touch (modes Diffuse, Specular, Pyramid).
+ * Moves the point lights with touch (modes Diffuse, Specular, Pyramid): [count] lights, 1..MAX_LIGHTS, light 0 the
+ * assignment's [light]. A fresh press picks the light drawn nearest the pointer ([selected], the one touched last);
+ * it is the one that moves:
  *
  * - One finger: the light goes UNDER THE FINGER — the touch ray (through the inverse view-projection) is intersected
  *   with the horizontal plane at the light's height. A finger that remains after a two-finger gesture drags the
@@ -16,7 +20,7 @@ import org.joml.Vector3f
  * GL thread only.
  */
 public class LightDragController(
-    /** The light position, changed in place. */
+    /** Light 0's position, changed in place. */
     public val light: Vector3f,
     /** The box the light is kept inside. */
     public val box: LightBox,
@@ -36,8 +40,78 @@ public class LightDragController(
     /** The light before this sample, to tell whether it moved. */
     private val before = Vector3f()
 
+    private val positions = arrayOf(light, Vector3f(), Vector3f(), Vector3f())
+    private val onScreen = FloatArray(2)
+
+    /** How many lights there are (the first [count] of [position]). */
+    public var count: Int = 1
+        private set
+
+    /** The light a press picked last (the height control's and the colour controls'): 0..[count] - 1. */
+    public var selected: Int = 0
+        private set
+
     init {
+        check(positions.size == LightingVariant.MAX_LIGHTS)
         box.clamp(light)
+    }
+
+    /** Light [j]'s position (j < [count]). */
+    public fun position(j: Int): Vector3fc = positions[j]
+
+    /**
+     * Adds a light at [at] (clamped into the box; non-finite: nothing) and selects it; false when there are
+     * MAX_LIGHTS already. Ends the gesture.
+     */
+    public fun add(at: Vector3fc): Boolean {
+        if (count == positions.size || !at.isFinite) return false
+        endGesture()
+        box.clamp(positions[count].set(at))
+        selected = count
+        count++
+        return true
+    }
+
+    /** Removes the last light added (light 0 stays); false when only light 0 is left. Ends the gesture. */
+    public fun remove(): Boolean {
+        if (count == 1) return false
+        endGesture()
+        count--
+        if (selected >= count) selected = count - 1
+        return true
+    }
+
+    /** Selects light [j] (ignored when there is no such light). */
+    public fun select(j: Int) {
+        if (j in 0 until count) selected = j
+    }
+
+    /**
+     * Restores [n] lights and the selection [chosen] (saved state, a cancelled gesture): false, nothing changed,
+     * when [n] is not 1..MAX_LIGHTS or [chosen] not below it. Positions are set with [set].
+     */
+    public fun restoreCount(n: Int, chosen: Int): Boolean {
+        if (n !in 1..positions.size || chosen !in 0 until n) return false
+        count = n
+        selected = chosen
+        return true
+    }
+
+    /** The index of the light drawn nearest [sample]'s point through [viewProjection]; [selected] if none is in front. */
+    private fun nearest(sample: TouchInput, viewProjection: Matrix4fc): Int {
+        var best = selected
+        var bestDistance = Float.POSITIVE_INFINITY
+        for (j in 0 until count) {
+            if (!ray.project(viewProjection, positions[j], sample.width, sample.height, onScreen)) continue
+            val dx = onScreen[0] - sample.x
+            val dy = onScreen[1] - sample.y
+            val d = dx * dx + dy * dy
+            if (d < bestDistance) {
+                bestDistance = d
+                best = j
+            }
+        }
+        return best
     }
 
     /**
@@ -48,6 +122,10 @@ public class LightDragController(
     internal fun touch(sample: TouchInput, viewProjection: Matrix4fc): Boolean {
         val step = tracker.update(sample.x, sample.y, sample.pointerCount)
         if (step == DragTracker.Step.IGNORED || step == DragTracker.Step.ENDED) return false
+        if (!sample.adjusts && step == DragTracker.Step.STARTED && tracker.previousPointers == 0) {
+            selected = nearest(sample, viewProjection)
+        }
+        val light = positions[selected]
         before.set(light)
         if (!sample.adjusts) {
             if (step == DragTracker.Step.STARTED) {
@@ -77,9 +155,12 @@ public class LightDragController(
         anchored = false
     }
 
-    /** Sets the light (restoring saved state); non-finite values are ignored, the rest clamped into the box. */
-    public fun set(x: Float, y: Float, z: Float) {
-        if (x.isFinite() && y.isFinite() && z.isFinite()) box.clamp(light.set(x, y, z))
+    /** Sets light 0 (restoring saved state); non-finite values are ignored, the rest clamped into the box. */
+    public fun set(x: Float, y: Float, z: Float): Unit = set(0, x, y, z)
+
+    /** Sets light [j] (< MAX_LIGHTS) as [set] does light 0. */
+    public fun set(j: Int, x: Float, y: Float, z: Float) {
+        if (x.isFinite() && y.isFinite() && z.isFinite()) box.clamp(positions[j].set(x, y, z))
     }
 
     public companion object {

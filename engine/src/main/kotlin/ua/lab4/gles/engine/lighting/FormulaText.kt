@@ -11,41 +11,52 @@ import org.joml.Vector3fc
  * note. Numbers use a decimal point.
  */
 public object FormulaText {
-    /** The formula [c] draws ([LightingFormula.of]) as text. */
-    public fun of(c: LightingControls): String = of(LightingFormula.of(c))
+    /** The formula [c] draws with [lights] lights ([LightingFormula.of]) as text. */
+    public fun of(c: LightingControls, lights: Int = 1): String = of(LightingFormula.of(c, lights))
 
     /** [formula] as text: one line, or two when it has definitions. */
     public fun of(formula: LightingFormula): String {
-        val symbols = formula.definitions.map { definition(it) } + options(formula)
+        val symbols = formula.definitions.map { definition(it, formula.lights) } + options(formula)
         val first = "Cres = " + sum(formula)
         return if (symbols.isEmpty()) first else "$first\n" + symbols.joinToString("; ")
     }
 
-    /** The right-hand side: the terms, F(D) around them (or, ambient outside, around all but the ambient term). */
+    /**
+     * The right-hand side: the terms, F(D) around them (or, ambient outside, around all but the ambient term); with
+     * several lights Ka·Ca·Cp + Σ F(Dj)·(…), each light's symbols indexed j.
+     */
     private fun sum(formula: LightingFormula): String {
-        fun joined(terms: List<FormulaTerm>) = terms.joinToString(" + ") { term(it) }
+        val j = if (formula.lights > 1) "j" else ""
+        fun joined(terms: List<FormulaTerm>) = terms.joinToString(" + ") { term(it, j) }
         if (formula.terms.isEmpty()) return "0"
+        val (ambient, rest) = formula.terms.partition { it.kind == TermKind.AMBIENT }
+        if (formula.lights > 1 && rest.isNotEmpty()) {
+            val share = if (formula.dimmed) "F(Dj)·(${joined(rest)})" else "(${joined(rest)})"
+            return (if (ambient.isEmpty()) "" else "${joined(ambient)} + ") + "Σ $share"
+        }
         if (!formula.dimmed) return joined(formula.terms)
         if (!formula.ambientOutside) return "F(D)·(${joined(formula.terms)})"
-        val (ambient, rest) = formula.terms.partition { it.kind == TermKind.AMBIENT }
         return if (rest.isEmpty()) joined(ambient) else "${joined(ambient)} + F(D)·(${joined(rest)})"
     }
 
     /** What the options change, as symbols: α for Blinn-Phong; per vertex, the corners P₁..P₃ blended by weight. */
     private fun options(formula: LightingFormula): List<String> = buildList {
+        if (formula.lights > 1) add("j = 1…${formula.lights}")
         if (formula.reflection == ReflectionModel.BLINN_PHONG) add("cosα = N·H, H = (L + V)/|L + V|")
         if (formula.shading == ShadingRate.PER_VERTEX) add("Cres(P) = w₁·Cres(P₁) + w₂·Cres(P₂) + w₃·Cres(P₃)")
     }
 
-    private fun term(t: FormulaTerm): String = when (t.kind) {
+    /** One term; [j] ("j" or "") indexes the light's symbols θ, α and C. */
+    private fun term(t: FormulaTerm, j: String = ""): String = when (t.kind) {
         TermKind.AMBIENT -> "${n(t.coefficient, "Ka")}·Ca·Cp"
-        TermKind.DIFFUSE -> "${n(t.coefficient, "Kd")}·cosθ·C·Cp"
-        TermKind.SPECULAR -> "${n(t.coefficient, "Ks")}·cos${t.exponent?.let { exponent(it) } ?: "ᵖ"}α·C"
+        TermKind.DIFFUSE -> "${n(t.coefficient, "Kd")}·cosθ$j·C$j·Cp"
+        TermKind.SPECULAR -> "${n(t.coefficient, "Ks")}·cos${t.exponent?.let { exponent(it) } ?: "ᵖ"}α$j·C$j"
     }
 
-    private fun definition(d: FormulaDefinition): String = when (d) {
+    /** [d] as text; with several [lights] the light's C is light 1's, C1. */
+    private fun definition(d: FormulaDefinition, lights: Int): String = when (d) {
         is FormulaDefinition.Attenuation -> "F(D) = 1/(1 + ${n(d.kq, "kq")}·D²)"
-        is FormulaDefinition.Light -> "C = ${n1(d.intensity)}·${rgb(d.color)}"
+        is FormulaDefinition.Light -> "C${if (lights > 1) "1" else ""} = ${n1(d.intensity)}·${rgb(d.color)}"
         FormulaDefinition.AmbientIsLight -> "Ca = C"
         is FormulaDefinition.Surface -> "Cp = ${rgb(d.color)}"
     }

@@ -28,14 +28,9 @@ public data class Lighting(
      * The light's own colour at full brightness (its largest channel 1): what the light point is drawn in. A light
      * turned down to nothing (I = 0) is drawn dim grey, so its position stays visible.
      */
-    val pointColor: Vector3fc = maxOf(lightColor.x(), lightColor.y(), lightColor.z()).let { brightest ->
-        if (brightest < MIN_CHANNEL) Vector3f(OFF_GREY) else Vector3f(lightColor).div(brightest)
-    }
+    val pointColor: Vector3fc = LightSet.pointColorOf(lightColor, Vector3f())
 
     public companion object {
-        private const val MIN_CHANNEL = 1e-6f
-        private const val OFF_GREY = 0.35f
-
         /** Diffuse lighting: the assignment's 0.3 ambient, 0.7 diffuse, F(D) = 1/(1 + D²). */
         public val DIFFUSE: Lighting =
             Lighting(LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, ka = 0.3f, kd = 0.7f, attenuation = 1f)

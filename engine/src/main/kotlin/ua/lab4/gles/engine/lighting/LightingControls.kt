@@ -58,16 +58,23 @@ public data class LightingControls(
     val effectiveKq: Float get() = if (attenuationOn) kq else 0f
 
     /**
-     * The [Lighting] the renderer draws. The variant is the one with exactly the switched-on terms when there is one
+     * The [Lighting] the renderer draws with [lights] point lights (the variant's sum; light 0's C is
+     * lightColor × I). The variant is the one with exactly the switched-on terms when there is one
      * (so each mode's defaults draw with its own shader, as before the workbench); any other combination draws with
      * the full shader and 0 for the terms that are off, which is the same formula.
      */
-    public fun toLighting(): Lighting {
+    public fun toLighting(lights: Int = 1): Lighting {
         val exact = LightingVariant.TERM_SETS.firstOrNull {
             it.diffuse == diffuseOn && it.specular == specularOn && it.attenuated == attenuationOn
         }
         val terms = exact ?: LightingVariant.FULL_PHONG_ATTENUATED
-        val variant = terms.copy(reflection = reflection, shading = shading, ambient = ambientPlacement).normalized()
+        val variant =
+            terms.copy(
+                reflection = reflection,
+                shading = shading,
+                ambient = ambientPlacement,
+                lights = lights
+            ).normalized()
         val c = Vector3f(lightColor).mul(intensity)
         return Lighting(
             variant,

@@ -22,7 +22,12 @@ public data class LightingFormula(
     /** How cosα is taken: V·R (Phong) or N·H with H = (L + V)/|L + V| (Blinn-Phong); matters with a specular term. */
     val reflection: ReflectionModel = ReflectionModel.PHONG,
     /** Where the formula is evaluated: per fragment, or at the vertices with the colour interpolated between. */
-    val shading: ShadingRate = ShadingRate.PER_FRAGMENT
+    val shading: ShadingRate = ShadingRate.PER_FRAGMENT,
+    /**
+     * How many lights the sum runs over: past 1, Cres = Ka·Ca·Cp + Σ_j F(D_j)·(Kd·cosθ_j·C_j·Cp + Ks·cosᵖα_j·C_j),
+     * the ambient term outside (the assignment's formula for several sources).
+     */
+    val lights: Int = 1
 ) {
     public companion object {
         /** The general model with symbols, F(D) on every term, F(D) = 1/(1 + kq·D²): the report's formula (1). */
@@ -33,11 +38,11 @@ public data class LightingFormula(
         )
 
         /**
-         * The formula [c] draws: the switched-on terms with their coefficients; F(D) when it dims (switched on with
+         * The formula [c] draws with [lights] lights: the switched-on terms with their coefficients; F(D) when it dims (switched on with
          * kq > 0, and some term to dim); C = I·colour unless the light is white of intensity 1; Ca = C when the
          * ambient follows the light; Cp when the surface colour replaces the objects' own.
          */
-        public fun of(c: LightingControls): LightingFormula {
+        public fun of(c: LightingControls, lights: Int = 1): LightingFormula {
             val terms = buildList {
                 if (c.ambientOn) add(FormulaTerm(TermKind.AMBIENT, c.ka))
                 if (c.diffuseOn) add(FormulaTerm(TermKind.DIFFUSE, c.kd))
@@ -52,10 +57,10 @@ public data class LightingFormula(
                 if (c.ambientFollowsLight) add(FormulaDefinition.AmbientIsLight)
                 c.surfaceColor?.let { add(FormulaDefinition.Surface(it)) }
             }
-            val ambientOutside = dimmed && c.ambientPlacement == AmbientPlacement.OUTSIDE_F &&
-                terms.any { it.kind == TermKind.AMBIENT }
+            val outside = c.ambientPlacement == AmbientPlacement.OUTSIDE_F || lights > 1
+            val ambientOutside = dimmed && outside && terms.any { it.kind == TermKind.AMBIENT }
             val reflection = if (c.specularOn) c.reflection else ReflectionModel.PHONG
-            return LightingFormula(terms, dimmed, definitions, ambientOutside, reflection, c.shading)
+            return LightingFormula(terms, dimmed, definitions, ambientOutside, reflection, c.shading, lights)
         }
     }
 }

@@ -45,8 +45,9 @@ public object LightingModel {
 
     /**
      * Every quantity of the formula at [point] into [into] (returned): N, L, R, V, cosθ, cosα, cosᵖα, θ, α, D, F(D)
-     * and each term. Terms the variant lacks are 0, F is 1 when it does not dim. A [light] or [eye] exactly at
-     * [point] counts as lying along the normal (D = 0 then). No allocation.
+     * and each term, for one light at [light] of C = [Lighting.lightColor]. Terms the variant lacks are 0, F is 1
+     * when it does not dim. A [light] or [eye] exactly at [point] counts as lying along the normal (D = 0 then).
+     * No allocation.
      */
     @Suppress("LongParameterList")
     public fun evaluate(
@@ -57,11 +58,65 @@ public object LightingModel {
         eye: Vector3dc,
         surface: Vector3fc,
         into: PhongTerms
+    ): PhongTerms =
+        evaluate(lighting, point, normal, light, lighting.lightColor, eye, surface, into, withAmbient = true)
+
+    /**
+     * [lights]' shares at [point] into [into] (returned): light j's quantities in `terms[j]` ([evaluate] with its
+     * own position and C_j; the ambient term only in light 0's), their sum in [ProbeReading.color]: Ka·Ca·Cp +
+     * Σ_j F(D_j)·(Kd·cosθ_j·C_j·Cp + Ks·cosᵖα_j·C_j) (with one light, exactly [evaluate]). No allocation.
+     */
+    @Suppress("LongParameterList")
+    public fun evaluateAll(
+        lighting: Lighting,
+        point: Vector3dc,
+        normal: Vector3dc,
+        lights: LightSet,
+        eye: Vector3dc,
+        surface: Vector3fc,
+        into: ProbeReading
+    ): ProbeReading = into.apply {
+        count = lights.count
+        color.zero()
+        for (j in 0 until count) {
+            val p = lights.position(j)
+            val l = terms[j].toLight.set(p.x().toDouble(), p.y().toDouble(), p.z().toDouble())
+            evaluate(lighting, point, normal, l, lights.color(j), eye, surface, terms[j], withAmbient = j == 0)
+            color.add(terms[j].color)
+        }
+    }
+
+    /** The colour at [point] lit by every light of [lights], unclamped ([evaluateAll]'s sum). */
+    public fun shade(
+        lighting: Lighting,
+        point: Vector3dc,
+        normal: Vector3dc,
+        lights: LightSet,
+        eye: Vector3dc,
+        surface: Vector3fc
+    ): Vector3d = Vector3d(evaluateAll(lighting, point, normal, lights, eye, surface, ProbeReading()).color)
+
+    /**
+     * One light's quantities, as [evaluate] with the light's own C = [lightColor]; without [withAmbient] the ambient
+     * term is 0 (it is counted once, with light 0). With more than one light in the variant the ambient term stands
+     * outside F(D), as the shader has it. [light] may be [into]'s own toLight (it is read before being written).
+     */
+    @Suppress("LongParameterList", "LongMethod")
+    public fun evaluate(
+        lighting: Lighting,
+        point: Vector3dc,
+        normal: Vector3dc,
+        light: Vector3dc,
+        lightColor: Vector3fc,
+        eye: Vector3dc,
+        surface: Vector3fc,
+        into: PhongTerms,
+        withAmbient: Boolean
     ): PhongTerms = into.apply {
         val v = lighting.variant
         this.point.set(point)
         this.normal.set(normal).normalize()
-        toLight.set(light).sub(point)
+        toLight.set(light).sub(this.point)
         distance = toLight.length()
         // A light or an eye exactly on the point has no direction: take the normal (the limit from above), not NaN.
         if (distance > 0.0) toLight.div(distance) else toLight.set(this.normal)
@@ -81,9 +136,16 @@ public object LightingModel {
         cosAlphaPowP = cosAlpha.pow(lighting.shininess.toDouble())
         attenuation = if (v.attenuated) attenuation(distance, lighting.attenuation.toDouble()) else 1.0
         val f = attenuation
-        val c = lighting.lightColor
+        val c = lightColor
         val a = lighting.ambientColor
-        val ka = if (v.ambient == AmbientPlacement.OUTSIDE_F) lighting.ka.toDouble() else lighting.ka * f
+        val outside = v.ambient == AmbientPlacement.OUTSIDE_F || v.lights > 1
+        val ka = if (!withAmbient) {
+            0.0
+        } else if (outside) {
+            lighting.ka.toDouble()
+        } else {
+            lighting.ka * f
+        }
         ambient.set(ka * a.x() * surface.x(), ka * a.y() * surface.y(), ka * a.z() * surface.z())
         val kd = if (v.diffuse) lighting.kd * cosTheta * f else 0.0
         diffuse.set(kd * c.x() * surface.x(), kd * c.y() * surface.y(), kd * c.z() * surface.z())

@@ -17,18 +17,27 @@ public data class LightingVariant(
     val attenuated: Boolean,
     val reflection: ReflectionModel = ReflectionModel.PHONG,
     val shading: ShadingRate = ShadingRate.PER_FRAGMENT,
-    val ambient: AmbientPlacement = AmbientPlacement.INSIDE_F
+    val ambient: AmbientPlacement = AmbientPlacement.INSIDE_F,
+    /** How many point lights the shader sums over, 1..[MAX_LIGHTS] (`LIGHT_COUNT`; 1 is the assignment's). */
+    val lights: Int = 1
 ) {
+    init {
+        require(lights in 1..MAX_LIGHTS) { "1-$MAX_LIGHTS lights (got $lights)" }
+    }
+
     /** Every option of this variant, in the order their `#define`s are written. */
     public val options: List<ShaderOption> get() = listOf(reflection, shading, ambient)
 
     /**
      * A stable name: the term set's (`AMBIENT_DIFFUSE_ATTENUATED`, ...; `AMBIENT_DIFFUSE` etc. for the sets no mode
-     * uses by default) followed by each non-default option's name, e.g. `FULL_PHONG_ATTENUATED+BLINN_PHONG`.
+     * uses by default) followed by each non-default option's name and the light count past one, e.g.
+     * `FULL_PHONG_ATTENUATED+BLINN_PHONG+LIGHTS_2`.
      */
     public val name: String
-        get() = (listOf(termsName()) + options.filter { it.define != null }.map { (it as Enum<*>).name })
-            .joinToString("+")
+        get() = (
+            listOf(termsName()) + options.filter { it.define != null }.map { (it as Enum<*>).name } +
+                (if (lights > 1) listOf("LIGHTS_$lights") else emptyList())
+            ).joinToString("+")
 
     /** The `#define` names for the lit shaders; [highPrecision] adds HIGHP (everything highp: the tests). */
     public fun defines(highPrecision: Boolean): List<String> = buildList {
@@ -36,6 +45,7 @@ public data class LightingVariant(
         if (specular) add("USE_SPECULAR")
         if (attenuated) add("USE_ATTENUATION")
         options.mapNotNullTo(this) { it.define }
+        if (lights > 1) add("LIGHT_COUNT $lights")
         if (highPrecision) add("HIGHP")
     }
 
@@ -47,6 +57,9 @@ public data class LightingVariant(
     } + if (attenuated) "_ATTENUATED" else ""
 
     public companion object {
+        /** The most point lights a scene has (the workbench's cap). */
+        public const val MAX_LIGHTS: Int = 4
+
         /** Ambient + diffuse, times F(D) (Diffuse lighting and Nine Cubes). */
         public val AMBIENT_DIFFUSE_ATTENUATED: LightingVariant =
             LightingVariant(diffuse = true, specular = false, attenuated = true)
@@ -71,14 +84,23 @@ public data class LightingVariant(
                 }
             }
         }.map { it.normalized() }.distinct()
+
+        /** [ALL] at every light count 1..[MAX_LIGHTS]: every program the workbench can reach with lights added. */
+        public val ALL_LIGHT_COUNTS: List<LightingVariant> =
+            ALL.flatMap { v -> (1..MAX_LIGHTS).map { v.copy(lights = it).normalized() } }.distinct()
     }
 
     /**
      * The same picture with the fewest distinct programs: the reflection model only matters with a specular term,
-     * the ambient placement only with F(D); otherwise each goes back to its default.
+     * the ambient placement only with F(D); otherwise each goes back to its default. With several lights the ambient
+     * term stands outside F(D) (each light has its own D; the assignment's formula for several sources).
      */
     public fun normalized(): LightingVariant = copy(
         reflection = if (specular) reflection else ReflectionModel.PHONG,
-        ambient = if (attenuated) ambient else AmbientPlacement.INSIDE_F
+        ambient = when {
+            !attenuated -> AmbientPlacement.INSIDE_F
+            lights > 1 -> AmbientPlacement.OUTSIDE_F
+            else -> ambient
+        }
     )
 }

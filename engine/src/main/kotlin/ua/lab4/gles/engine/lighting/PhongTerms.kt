@@ -46,6 +46,12 @@ public class PhongTerms {
     public val specular: Vector3d = Vector3d()
     public val color: Vector3d = Vector3d()
 
+    /** Whether [other] holds the same vectors, distance and terms (bit for bit): the numbers a reader shows. */
+    public fun sameAs(other: PhongTerms): Boolean =
+        point == other.point && normal == other.normal && toLight == other.toLight && toEye == other.toEye &&
+            distance == other.distance && color == other.color && diffuse == other.diffuse &&
+            specular == other.specular && ambient == other.ambient
+
     /** Copies [other] into this one. */
     public fun set(other: PhongTerms): PhongTerms {
         point.set(other.point)

@@ -31,6 +31,20 @@ public object ProbeText {
             "ambient ${f[6]} + diffuse ${f[7]} + specular ${f[8]} = ${f[9]}"
     }
 
+    /**
+     * A reading with several lights, a line each: light j's θ, α, cosθ, cosᵖα, D, F(D) and its diffuse and specular
+     * shares ("light 1: …"; light 1's line also has the ambient term), then their sum. One light: [line].
+     */
+    public fun lines(r: ProbeReading): List<String> {
+        if (r.count == 1) return listOf(line(r.first))
+        return (0 until r.count).map { j ->
+            val f = fields(r.terms[j])
+            val ambient = if (j == 0) "ambient ${f[6]} + " else ""
+            "light ${j + 1}: θ ${f[0]}°, α ${f[1]}°, cosθ ${f[2]}, cosᵖα ${f[3]}, D ${f[4]}, F(D) ${f[5]}, " +
+                "${ambient}diffuse ${f[7]} + specular ${f[8]}"
+        } + "C = Σ = ${rgb(r.color)}"
+    }
+
     private fun f1(x: Double) = "%.1f".format(Locale.ROOT, x)
     private fun f2(x: Double) = "%.2f".format(Locale.ROOT, x)
     private fun f3(x: Double) = "%.3f".format(Locale.ROOT, x)

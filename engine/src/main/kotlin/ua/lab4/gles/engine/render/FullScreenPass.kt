@@ -8,6 +8,7 @@ import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.gl.Mesh
 import ua.lab4.gles.engine.gl.ShaderSource
+import ua.lab4.gles.engine.lighting.LightSet
 import ua.lab4.gles.engine.lighting.Lighting
 
 /**
@@ -23,7 +24,7 @@ public class FullScreenPass(private val gl: Gl, private val lighting: Lighting, 
     private val quad =
         Mesh(gl, MeshBuilder().face(Vector3f(0f, 0f, 0f), Vector3f(1f, 0f, 0f), Vector3f(0f, 1f, 0f)).build())
     private val identity = Matrix4f()
-    private val light = Vector3f(0.3f, 0.4f, 0.6f)
+    private val lights = LightSet().apply { set(0, Vector3f(0.3f, 0.4f, 0.6f), lighting.lightColor) }
     private val eye = Vector3f(0f, 0f, 1f)
     private val color = Vector3f(0.8f, 0.6f, 0.4f)
 
@@ -31,7 +32,7 @@ public class FullScreenPass(private val gl: Gl, private val lighting: Lighting, 
     public fun draw() {
         gl.glClear(GlConstants.GL_COLOR_BUFFER_BIT or GlConstants.GL_DEPTH_BUFFER_BIT)
         gl.glDisable(GlConstants.GL_CULL_FACE)
-        program.beginFrame(identity, identity, lighting, light, eye)
+        program.beginFrame(identity, identity, lighting, lights, eye)
         program.setObject(identity, color)
         quad.draw()
         gl.glEnable(GlConstants.GL_CULL_FACE)

@@ -6,6 +6,7 @@ import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.gl.GlException
 import ua.lab4.gles.engine.gl.ShaderBuildException
 import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.LightingLab
 
 /**
@@ -50,8 +51,14 @@ public class LightingRenderer(
 
     private val drawer = SceneDrawer(gl, lab)
 
-    /** The probed point's quantities, filled in by every frame that shows the probe ([probeShown]); GL thread. */
+    /**
+     * Light 1's quantities at the probed point (the whole reading with one light), filled in by every frame that
+     * shows the probe ([probeShown]); GL thread.
+     */
     public val probeTerms: PhongTerms get() = drawer.probeTerms
+
+    /** Every light's quantities at the probed point and their sum, as [probeTerms] is filled; GL thread. */
+    public val probeReading: ProbeReading get() = drawer.probe
 
     /** Whether the last frame drew a probe (then [probeTerms] are its numbers). */
     public val probeShown: Boolean get() = drawer.probeShown

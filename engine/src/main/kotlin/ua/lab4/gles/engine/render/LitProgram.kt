@@ -7,6 +7,7 @@ import ua.lab4.gles.engine.gl.CompiledShader
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.ShaderProgram
 import ua.lab4.gles.engine.gl.ShaderSource
+import ua.lab4.gles.engine.lighting.LightSet
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.ShadingRate
@@ -30,12 +31,14 @@ internal class LitProgram(gl: Gl, val variant: LightingVariant, highPrecision: B
         viewMatrix: Matrix4fc,
         projectionMatrix: Matrix4fc,
         lighting: Lighting,
-        light: Vector3fc,
+        lights: LightSet,
         eye: Vector3fc
     ) {
         useCamera(viewMatrix, projectionMatrix)
-        vector(LitUniform.LIGHT_POSITION, light)
-        vector(LitUniform.LIGHT_COLOR, lighting.lightColor)
+        for (j in 0 until lights.count) {
+            vector(LitUniform.LIGHT_POSITIONS[j], lights.position(j))
+            vector(LitUniform.LIGHT_COLORS[j], lights.color(j))
+        }
         vector(LitUniform.AMBIENT_COLOR, lighting.ambientColor)
         scalar(LitUniform.KA, lighting.ka)
         scalar(LitUniform.KD, lighting.kd)

@@ -11,8 +11,14 @@ import ua.lab4.gles.engine.lighting.LightingVariant
 internal enum class LitUniform(val glslName: String, val kind: Kind, val declaredIn: (LightingVariant) -> Boolean) {
     NORMAL_MATRIX("uNormalMatrix", Kind.MAT3, { true }),
     SURFACE_COLOR("vColor", Kind.VEC3, { true }),
-    LIGHT_POSITION("vLightPos", Kind.VEC3, { true }),
-    LIGHT_COLOR("vLightColor", Kind.VEC3, { true }),
+    LIGHT_POSITION("vLightPos[0]", Kind.VEC3, { true }),
+    LIGHT_COLOR("vLightColor[0]", Kind.VEC3, { true }),
+    LIGHT_POSITION_2("vLightPos[1]", Kind.VEC3, { it.lights >= 2 }),
+    LIGHT_COLOR_2("vLightColor[1]", Kind.VEC3, { it.lights >= 2 }),
+    LIGHT_POSITION_3("vLightPos[2]", Kind.VEC3, { it.lights >= 3 }),
+    LIGHT_COLOR_3("vLightColor[2]", Kind.VEC3, { it.lights >= 3 }),
+    LIGHT_POSITION_4("vLightPos[3]", Kind.VEC3, { it.lights >= 4 }),
+    LIGHT_COLOR_4("vLightColor[3]", Kind.VEC3, { it.lights >= 4 }),
     AMBIENT_COLOR("vAmbientColor", Kind.VEC3, { true }),
     KA("uKa", Kind.FLOAT, { true }),
     KD("uKd", Kind.FLOAT, { it.diffuse }),
@@ -28,6 +34,11 @@ internal enum class LitUniform(val glslName: String, val kind: Kind, val declare
     val slot: Int get() = SLOTS[ordinal]
 
     companion object {
+        /** Light j's position and colour entries (index j = 0..MAX_LIGHTS-1). */
+        val LIGHT_POSITIONS: Array<LitUniform> =
+            arrayOf(LIGHT_POSITION, LIGHT_POSITION_2, LIGHT_POSITION_3, LIGHT_POSITION_4)
+        val LIGHT_COLORS: Array<LitUniform> = arrayOf(LIGHT_COLOR, LIGHT_COLOR_2, LIGHT_COLOR_3, LIGHT_COLOR_4)
+
         private val SLOTS: IntArray = IntArray(entries.size).also { slots ->
             val next = IntArray(Kind.entries.size)
             for (u in entries) slots[u.ordinal] = next[u.kind.ordinal]++

@@ -6,17 +6,22 @@ import org.joml.Vector4f
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Scene
 
 /**
  * What one frame of a scene draws, for [LightingRenderer]: the lit objects with the program of the scene's
- * lighting variant, then the light point with its drop line, and the vector probe's arrows (N, L, R, V) with the
- * probed pixel kept clear. Fills [probeTerms] whenever it draws a probe. Allocation-free. GL thread only.
+ * lighting variant, then each light's point with its drop line, and the vector probe's arrows (N and V once, L_j
+ * and R_j per light) with the probed pixel kept clear. Fills [probe] whenever it draws a probe. Allocation-free.
+ * GL thread only.
  */
 internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
-    /** The probed point's quantities, filled in by every frame that shows the probe ([probeShown]). */
-    val probeTerms: PhongTerms = PhongTerms()
+    /** The probed point's quantities with every light, filled in by every frame that shows the probe ([probeShown]). */
+    val probe: ProbeReading = ProbeReading()
+
+    /** Light 1's quantities at the probed point (with one light, the whole reading). */
+    val probeTerms: PhongTerms get() = probe.first
 
     /** Whether the last frame drew a probe (then [probeTerms] are its numbers). */
     var probeShown: Boolean = false
@@ -27,14 +32,15 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
     /** Every object of [scene], front to back as the scene lists them, then the light point and the probe. */
     fun draw(resources: GpuResources, scene: Scene, view: Matrix4fc, projection: Matrix4fc, linePixels: Float) {
         val program = resources.program(scene.lighting.variant)
-        program.beginFrame(view, projection, scene.lighting, scene.light, scene.camera.eye)
+        val lights = scene.lights
+        program.beginFrame(view, projection, scene.lighting, lights, scene.camera.eye)
         val meshes = resources.meshes(scene.mode)
         val objects = scene.objects
         for (i in objects.indices) {
             program.setObject(objects[i].model, scene.surfaceColorOf(i))
             meshes[i].draw()
         }
-        val probed = scene.probe.read(scene, probeTerms)
+        val probed = scene.probe.read(scene, probe)
         probeShown = probed
         if (!scene.drawsLight && !probed) return
         val markers = resources.point
@@ -43,7 +49,9 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         markers.begin(view, projection, keepClear, probeWindow[0], probeWindow[1])
         if (scene.drawsLight) {
             val pixelWorld = 2f / (projection.m11() * lab.height)
-            markers.drawLight(scene.light, scene.lighting.pointColor, scene.camera.eye, pixelWorld, linePixels)
+            for (j in 0 until lights.count) {
+                markers.drawLight(lights.position(j), lights.pointColor(j), scene.camera.eye, pixelWorld, linePixels)
+            }
         }
         if (origin != null) drawProbe(markers, origin, scene.camera.eye)
     }
@@ -62,15 +70,21 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         gl.glEnable(GlConstants.GL_DEPTH_TEST)
     }
 
-    /** N, L, R and V as arrows from the probed point, over everything (no depth test, both sides of each ribbon). */
+    /**
+     * N and V, and L_j and R_j of every light, as arrows from the probed point, over everything (no depth test, both
+     * sides of each ribbon).
+     */
     private fun drawProbe(markers: PointProgram, origin: Vector3fc, eye: Vector3fc) {
         val length = origin.distance(eye) * ARROW_PER_DISTANCE
         gl.glDisable(GlConstants.GL_DEPTH_TEST)
         gl.glDisable(GlConstants.GL_CULL_FACE)
-        markers.drawArrow(origin, probeTerms.normal, length, ProbeColors.NORMAL)
-        markers.drawArrow(origin, probeTerms.toLight, length, ProbeColors.TO_LIGHT)
-        markers.drawArrow(origin, probeTerms.reflected, length, ProbeColors.REFLECTED)
-        markers.drawArrow(origin, probeTerms.toEye, length, ProbeColors.TO_EYE)
+        val first = probe.first
+        markers.drawArrow(origin, first.normal, length, ProbeColors.NORMAL)
+        for (j in 0 until probe.count) {
+            markers.drawArrow(origin, probe.terms[j].toLight, length, ProbeColors.TO_LIGHT)
+            markers.drawArrow(origin, probe.terms[j].reflected, length, ProbeColors.REFLECTED)
+        }
+        markers.drawArrow(origin, first.toEye, length, ProbeColors.TO_EYE)
         gl.glEnable(GlConstants.GL_CULL_FACE)
         gl.glEnable(GlConstants.GL_DEPTH_TEST)
     }

@@ -72,6 +72,6 @@ internal class UniformCache(private val gl: Gl) {
 
     companion object {
         /** Values per kind a program can cache. */
-        const val SLOTS = 8 // LitProgram uses 6 vec3 and 5 float slots
+        const val SLOTS = 12 // LitProgram uses 11 vec3 (4 lights) and 5 float slots
     }
 }

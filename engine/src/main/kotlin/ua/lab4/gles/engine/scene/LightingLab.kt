@@ -1,6 +1,8 @@
 package ua.lab4.gles.engine.scene
 
 import org.joml.Matrix4fc
+import org.joml.Vector3f
+import org.joml.Vector3fc
 import ua.lab4.gles.engine.camera.CoveredEdges
 import ua.lab4.gles.engine.input.GestureRouter
 import ua.lab4.gles.engine.input.TouchInput
@@ -163,15 +165,36 @@ public class LightingLab {
     }
 
     /**
-     * Moves [mode]'s light to ([x], [y], [z]) as a drag would (kept in its box), ending any gesture first; false,
-     * nothing changed, for a mode whose light is not placed by hand (Nine Cubes: the light is the camera's). What
-     * the tools use to set a light (`shots --light`), instead of reaching into the scene's drag controller.
+     * Moves [mode]'s light [index] (0: light 1) to ([x], [y], [z]) as a drag would (kept in its box), ending any
+     * gesture first; false, nothing changed, when there is no such light or the mode's light is not placed by hand
+     * (Nine Cubes: it is the camera's). What the tools use (`shots --light`), not the scene's drag controller.
      */
-    public fun placeLight(mode: Mode, x: Float, y: Float, z: Float): Boolean {
+    public fun placeLight(mode: Mode, x: Float, y: Float, z: Float, index: Int = 0): Boolean {
         endGestures()
-        val placed = scenes.getValue(mode).placeLight(x, y, z)
-        if (placed && mode == this.mode) refreshView()
-        return placed
+        val s = scenes.getValue(mode)
+        val placed = if (index == 0) s.placeLight(x, y, z) else (s as? LitByDraggedLight)?.placeLight(index, x, y, z)
+        if (placed == true && mode == this.mode) refreshView()
+        return placed == true
+    }
+
+    /**
+     * Adds a light to the current scene (up to MAX_LIGHTS; not in Nine Cubes, whose one light is the camera's) and
+     * selects it; it appears where no light is. Ends every gesture. True when one was added.
+     */
+    public fun addLight(): Boolean = endGestures().let { (scene as? LitByDraggedLight)?.addLight() == true }
+
+    /** Removes the light added last to the current scene (light 1 stays). Ends every gesture. True when removed. */
+    public fun removeLight(): Boolean = endGestures().let { (scene as? LitByDraggedLight)?.removeLight() == true }
+
+    /**
+     * Gives the current scene's light [index] the [hue] (channels 0-1) and [intensity]: light 1's go into the
+     * workbench's controls, an added light's into that light. A value out of range is an IllegalArgumentException
+     * naming it (nothing changes). True when something changed.
+     */
+    public fun setLightColor(index: Int, hue: Vector3fc, intensity: Float): Boolean {
+        if (index == 0) return setControls(scene.controls.copy(lightColor = Vector3f(hue), intensity = intensity))
+        val s = scene as? LitByDraggedLight ?: throw IllegalArgumentException("no light ${index + 1} here")
+        return s.setExtraLight(index, hue, intensity)
     }
 
     /** Removes the current scene's probe; true when there was one. */

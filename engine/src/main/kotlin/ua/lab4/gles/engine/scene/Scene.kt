@@ -6,6 +6,7 @@ import ua.lab4.gles.engine.camera.Camera
 import ua.lab4.gles.engine.camera.CoveredEdges
 import ua.lab4.gles.engine.camera.Projection
 import ua.lab4.gles.engine.input.TouchInput
+import ua.lab4.gles.engine.lighting.LightSet
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingControls
 
@@ -27,7 +28,7 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     public var controls: LightingControls = defaultControls
         set(value) {
             field = value
-            lighting = if (value == defaultControls) defaultLighting else value.toLighting()
+            refreshLighting()
         }
 
     /** The coefficients drawn now, from [controls] ([defaultLighting] until they change). */
@@ -49,8 +50,35 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     /** The viewer. */
     public abstract val camera: Camera
 
-    /** The point light's world position. */
+    /** The point light's world position (light 1's, where there are several: [lights]). */
     public abstract val light: Vector3fc
+
+    /** How many point lights shine here, 1..MAX_LIGHTS (the workbench adds and removes them: [LitByDraggedLight]). */
+    public open val lightCount: Int get() = 1
+
+    /** The light the height control and the colour controls act on: the one touched last (index into [lights]). */
+    public open val selectedLight: Int get() = 0
+
+    /** Light [j]'s world position (j < [lightCount]). */
+    internal open fun lightPosition(j: Int): Vector3fc = light
+
+    /** Light [j]'s C = colour × I (j < [lightCount]); light 0's is [lighting]'s. */
+    internal open fun lightColor(j: Int): Vector3fc = lighting.lightColor
+
+    private val lightSet = LightSet()
+
+    /** Every light as the shader gets it, refreshed in place on each read (no allocation). */
+    public val lights: LightSet
+        get() = lightSet.also {
+            it.resize(lightCount)
+            for (j in 0 until lightCount) it.set(j, lightPosition(j), lightColor(j))
+        }
+
+    /** Recomputes [lighting] from [controls] and [lightCount] (the light count chooses the shader's sum). */
+    protected fun refreshLighting() {
+        val n = lightCount
+        lighting = if (controls == defaultControls && n == 1) defaultLighting else controls.toLighting(n)
+    }
 
     /** Whether the light is drawn as a bright point. */
     public abstract val drawsLight: Boolean

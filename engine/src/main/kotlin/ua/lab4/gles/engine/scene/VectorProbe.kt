@@ -8,6 +8,7 @@ import org.joml.Vector3fc
 import ua.lab4.gles.engine.geometry.VertexLayout
 import ua.lab4.gles.engine.lighting.LightingModel
 import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 
 /**
  * The workbench's vector probe: one point on one object of a scene, kept in that object's own coordinates, so it
@@ -80,7 +81,10 @@ public class VectorProbe {
     public fun worldNormal(scene: Scene): Vector3fc =
         scene.objects[objectIndex].model.normal(normalMatrix).transform(localNormal, worldNormal).normalize()
 
-    /** Fills [into] with the formula's quantities at the probed point of [scene]; false (untouched) when inactive. */
+    /**
+     * Fills [into] with the formula's quantities at the probed point of [scene], light 1 alone (what the scene draws
+     * when it has one light); false (untouched) when inactive.
+     */
     public fun read(scene: Scene, into: PhongTerms): Boolean {
         if (!active || objectIndex >= scene.objects.size) return false
         pointD.set(worldPoint(scene))
@@ -88,6 +92,17 @@ public class VectorProbe {
         lightD.set(scene.light)
         eyeD.set(scene.camera.eye)
         LightingModel.evaluate(scene.lighting, pointD, normalD, lightD, eyeD, scene.surfaceColorOf(objectIndex), into)
+        return true
+    }
+
+    /** Fills [into] with every light's quantities at the probed point and their sum; false (untouched) when inactive. */
+    public fun read(scene: Scene, into: ProbeReading): Boolean {
+        if (!active || objectIndex >= scene.objects.size) return false
+        pointD.set(worldPoint(scene))
+        normalD.set(worldNormal(scene))
+        eyeD.set(scene.camera.eye)
+        val surface = scene.surfaceColorOf(objectIndex)
+        LightingModel.evaluateAll(scene.lighting, pointD, normalD, scene.lights, eyeD, surface, into)
         return true
     }
 

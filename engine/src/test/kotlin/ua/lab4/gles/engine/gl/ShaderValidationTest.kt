@@ -40,7 +40,7 @@ class ShaderValidationTest {
 
     /** Every (file, defines) the engine compiles. */
     private fun sources(): List<Pair<ShaderSource, String>> {
-        val lit = LightingVariant.ALL.flatMap { v ->
+        val lit = LightingVariant.ALL_LIGHT_COUNTS.flatMap { v ->
             listOf(false, true).flatMap { high ->
                 listOf(ShaderSource.load("phong.frag", v.defines(high)) to "frag") +
                     if (v.shading == ShadingRate.PER_VERTEX) {
