@@ -7,8 +7,10 @@ import org.joml.Matrix4fc
 import org.joml.Vector3d
 import org.joml.Vector3fc
 import org.joml.Vector4d
+import ua.lab4.gles.engine.lighting.LightSet
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingModel
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.render.LightingRenderer
 
@@ -26,7 +28,7 @@ class CpuReference(
     view: Matrix4fc,
     projection: Matrix4fc,
     private val eye: Vector3fc,
-    private val light: Vector3fc,
+    lights: LightSet,
     private val lighting: Lighting
 ) {
     /** One object: vertices in VertexLayout, object -> world, surface colour. */
@@ -40,6 +42,14 @@ class CpuReference(
         val item: Int,
         val face: Int
     )
+
+    /** A copy: the scene's own set changes as it is read. */
+    private val lights = LightSet().set(lights)
+    private val reading = ProbeReading()
+
+    /** The formula at [p] with every light: Σ_j as the shader sums it (one light: the assignment's formula). */
+    private fun formula(p: Vector3d, normal: Vector3d, e: Vector3d, surface: Vector3fc): Vector3d =
+        Vector3d(LightingModel.evaluateAll(lighting, p, normal, lights, e, surface, reading).color)
 
     private val inverseViewProjection = Matrix4d(projection).mul(Matrix4d(view)).invert()
 
@@ -100,10 +110,9 @@ class CpuReference(
      * interpolation of the vertex shader's colour gives.
      */
     private fun shade(t: Triangle, point: Vector3d, surface: Vector3fc): Vector3d {
-        val l = Vector3d(light)
         val e = Vector3d(eye)
         if (lighting.variant.shading != ShadingRate.PER_VERTEX) {
-            return LightingModel.shade(lighting, point, t.normal, l, e, surface)
+            return formula(point, t.normal, e, surface)
         }
         val e1 = Vector3d(t.b).sub(t.a)
         val e2 = Vector3d(t.c).sub(t.a)
@@ -117,9 +126,9 @@ class CpuReference(
         val wb = (d11 * d20 - d01 * d21) / denominator
         val wc = (d00 * d21 - d01 * d20) / denominator
         val wa = 1.0 - wb - wc
-        return LightingModel.shade(lighting, t.a, t.normal, l, e, surface).mul(wa)
-            .add(LightingModel.shade(lighting, t.b, t.normal, l, e, surface).mul(wb))
-            .add(LightingModel.shade(lighting, t.c, t.normal, l, e, surface).mul(wc))
+        return formula(t.a, t.normal, e, surface).mul(wa)
+            .add(formula(t.b, t.normal, e, surface).mul(wb))
+            .add(formula(t.c, t.normal, e, surface).mul(wc))
     }
 
     /** The world-space ray through the centre of pixel ([x], [y]), y from the top. */

@@ -24,7 +24,7 @@ fun cpuReference(lab: LightingLab, timeSeconds: Float, lighting: Lighting = lab.
         }
         CpuReference.Item(obj.vertices, model, scene.surfaceColorOf(index))
     }
-    return CpuReference(lab.width, lab.height, lab.view, lab.projection, scene.camera.eye, scene.light, lighting)
+    return CpuReference(lab.width, lab.height, lab.view, lab.projection, scene.camera.eye, scene.lights, lighting)
         .render(items)
 }
 
@@ -58,11 +58,11 @@ fun assertMatchesReference(
     }
 }
 
-/** Screen position (pixels, origin top-left) of the light, or null when it is not drawn. */
-fun lightOnScreen(lab: LightingLab): FloatArray? {
-    if (!lab.scene.drawsLight) return null
+/** Screen position (pixels, origin top-left) of light [j], or null when it is not drawn. */
+fun lightOnScreen(lab: LightingLab, j: Int = 0): FloatArray? {
+    if (!lab.scene.drawsLight || j >= lab.scene.lightCount) return null
     val out = FloatArray(2)
-    val light = org.joml.Vector3f(lab.scene.light)
+    val light = org.joml.Vector3f(lab.scene.lights.position(j))
     return if (ua.lab4.gles.engine.input.ScreenRay().project(
             lab.viewProjection,
             light,
@@ -78,15 +78,18 @@ fun lightOnScreen(lab: LightingLab): FloatArray? {
 }
 
 /**
- * True when ([x], [y]) is within 1 px of what marks the light (PointProgram): the 15-px point (half size 7.5), its
+ * True when ([x], [y]) is within 1 px of what marks any light (PointProgram): the 15-px point (half size 7.5), its
  * drop line down to the surface and the mark at its foot. The reference leaves those pixels out.
  */
-fun nearLightPoint(lab: LightingLab, x: Int, y: Int): Boolean {
-    val p = lightOnScreen(lab) ?: return false
+fun nearLightPoint(lab: LightingLab, x: Int, y: Int): Boolean =
+    (0 until lab.scene.lightCount).any { nearLightPoint(lab, x, y, it) }
+
+private fun nearLightPoint(lab: LightingLab, x: Int, y: Int, j: Int): Boolean {
+    val p = lightOnScreen(lab, j) ?: return false
     val px = x + 0.5f
     val py = y + 0.5f
     if (kotlin.math.abs(px - p[0]) <= 8.5f + 1f && kotlin.math.abs(py - p[1]) <= 8.5f + 1f) return true
-    val light = org.joml.Vector3f(lab.scene.light)
+    val light = org.joml.Vector3f(lab.scene.lights.position(j))
     val foot = FloatArray(2)
     val footWorld = org.joml.Vector3f(light.x, ua.lab4.gles.engine.render.LightPoint.SURFACE_LIFT, light.z)
     if (!ua.lab4.gles.engine.input.ScreenRay().project(lab.viewProjection, footWorld, lab.width, lab.height, foot)) {

@@ -42,6 +42,13 @@ public class LightSet {
         }
     }
 
+    /** Copies [other] into this set (a snapshot to keep while the scene's own set changes). */
+    public fun set(other: LightSet): LightSet {
+        resize(other.count)
+        for (j in 0 until count) set(j, other.position(j), other.color(j))
+        return this
+    }
+
     public companion object {
         private const val MIN_CHANNEL = 1e-6f
         private const val OFF_GREY = 0.35f
