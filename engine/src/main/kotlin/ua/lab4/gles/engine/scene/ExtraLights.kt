@@ -74,30 +74,29 @@ internal class ExtraLights {
         )
 
         private const val SPOTS = 8
-        private const val RING = 0.5f
+        private val RINGS = floatArrayOf(0.3f, 0.55f)
 
         /**
-         * Where a new light goes, into [into]: of [SPOTS] points on a ring around the middle of [drag]'s box (half
-         * way to its nearer side), at light 1's height, the one farthest from every light there is.
+         * Where a new light goes, into [into]: of [SPOTS] points on each of two rings around the middle of [drag]'s
+         * box (0.3 and 0.55 of the way to its nearer side), at light 1's height, the one farthest from every light
+         * there is among the [graspable] ones (among all when none is).
          */
-        fun freeSpot(drag: LightDragController, into: Vector3f): Vector3f {
+        fun freeSpot(drag: LightDragController, graspable: (Vector3f) -> Boolean, into: Vector3f): Vector3f {
             val box = drag.box
-            val cx = (box.minX + box.maxX) / 2f
-            val cz = (box.minZ + box.maxZ) / 2f
-            val radius = RING * minOf(box.maxX - box.minX, box.maxZ - box.minZ) / 2f
-            var best = -1f
-            val spot = Vector3f()
-            for (k in 0 until SPOTS) {
-                val angle = 2.0 * PI * k / SPOTS
-                spot.set(cx + radius * cos(angle).toFloat(), drag.light.y, cz + radius * sin(angle).toFloat())
-                var nearest = Float.POSITIVE_INFINITY
-                for (j in 0 until drag.count) nearest = minOf(nearest, spot.distanceSquared(drag.position(j)))
-                if (nearest > best) {
-                    best = nearest
-                    into.set(spot)
+            val half = minOf(box.maxX - box.minX, box.maxZ - box.minZ) / 2f
+            val spots = RINGS.flatMap { ring ->
+                (0 until SPOTS).map { k ->
+                    val angle = 2.0 * PI * k / SPOTS
+                    Vector3f(
+                        (box.minX + box.maxX) / 2f + ring * half * cos(angle).toFloat(),
+                        drag.light.y,
+                        (box.minZ + box.maxZ) / 2f + ring * half * sin(angle).toFloat()
+                    )
                 }
             }
-            return into
+            val choice = spots.filter(graspable).ifEmpty { spots }
+            fun clearance(p: Vector3f) = (0 until drag.count).minOf { p.distanceSquared(drag.position(it)) }
+            return into.set(choice.maxBy { clearance(it) })
         }
 
         private fun Vector3fc.isColor() = listOf(x(), y(), z()).all { it.isFinite() && it in 0f..1f }

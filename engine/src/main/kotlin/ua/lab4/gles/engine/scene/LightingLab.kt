@@ -17,7 +17,7 @@ import ua.lab4.gles.engine.lighting.LightingPreset
  */
 public class LightingLab {
     /** One scene per mode, created once; switching modes keeps each scene's light and camera. */
-    public val scenes: Map<Mode, Scene> = Mode.entries.associateWith { create(it) }
+    public val scenes: Map<Mode, Scene> = Mode.entries.associateWith { it.newScene() }
 
     /** [scenes] in mode order, for loops that run per frame or per touch (a map's iterator is an allocation). */
     private val sceneArray: Array<Scene> = Mode.entries.map { scenes.getValue(it) }.toTypedArray()
@@ -30,10 +30,8 @@ public class LightingLab {
     public val scene: Scene get() = scenes.getValue(mode)
 
     /** View size in pixels (at least 1). */
-    public var width: Int = 1
-        private set
-    public var height: Int = 1
-        private set
+    public val width: Int get() = matrices.width
+    public val height: Int get() = matrices.height
 
     private val matrices = LabView()
     private val router = GestureRouter()
@@ -64,8 +62,7 @@ public class LightingLab {
     public val viewProjection: Matrix4fc get() = matrices.viewProjection
 
     /** What the app draws over the view's right and bottom edges (pixels); the start views are framed in the rest. */
-    public var covered: CoveredEdges = CoveredEdges.NONE
-        private set
+    public val covered: CoveredEdges get() = matrices.covered
 
     init {
         resize(1, 1)
@@ -86,8 +83,7 @@ public class LightingLab {
 
     /** The view is now [w] × [h] pixels: new projection, and every scene's start view refitted to it. */
     public fun resize(w: Int, h: Int) {
-        width = w.coerceAtLeast(1)
-        height = h.coerceAtLeast(1)
+        matrices.resize(w, h)
         refreshProjection()
         frameScenes()
         refreshView()
@@ -99,12 +95,7 @@ public class LightingLab {
      * when it changed.
      */
     public fun cover(right: Float, bottom: Float): Boolean {
-        val new = CoveredEdges(
-            right.takeIf { it.isFinite() && it > 0f } ?: 0f,
-            bottom.takeIf { it.isFinite() && it > 0f } ?: 0f
-        )
-        if (new == covered) return false
-        covered = new
+        if (!matrices.cover(right, bottom)) return false
         frameScenes()
         refreshView()
         return true
@@ -179,9 +170,12 @@ public class LightingLab {
 
     /**
      * Adds a light to the current scene (up to MAX_LIGHTS; not in Nine Cubes, whose one light is the camera's) and
-     * selects it; it appears where no light is. Ends every gesture. True when one was added.
+     * selects it; it appears where no light is and one finger can take it. Ends every gesture. True when added.
      */
-    public fun addLight(): Boolean = endGestures().let { (scene as? LitByDraggedLight)?.addLight() == true }
+    public fun addLight(): Boolean {
+        endGestures()
+        return (scene as? LitByDraggedLight)?.addLight(matrices::graspable) == true
+    }
 
     /** Removes the light added last to the current scene (light 1 stays). Ends every gesture. True when removed. */
     public fun removeLight(): Boolean = endGestures().let { (scene as? LitByDraggedLight)?.removeLight() == true }
@@ -239,14 +233,5 @@ public class LightingLab {
         mode = snapshot.mode
         refreshProjection()
         refreshView()
-    }
-
-    private companion object {
-        fun create(mode: Mode): Scene = when (mode) {
-            Mode.DIFFUSE -> QuadScene.diffuse()
-            Mode.SPECULAR -> QuadScene.specular()
-            Mode.PYRAMID -> PyramidScene()
-            Mode.NINE_CUBES -> NineCubesScene()
-        }
     }
 }

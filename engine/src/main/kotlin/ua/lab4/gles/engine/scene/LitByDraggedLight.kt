@@ -48,15 +48,15 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
     }
 
     /**
-     * Adds a light at the spot of the box farthest from the lights there are, at light 1's height (so it is seen at
-     * once and covers none), of the next [ExtraLights] hue and light 1's intensity, and selects it. False at
-     * MAX_LIGHTS.
+     * Adds a light at light 1's height, at the spot farthest from the lights there are among those the view shows
+     * where a finger can take them ([graspable]; all spots if none is), of the next [ExtraLights] hue and light 1's
+     * intensity, and selects it. False at MAX_LIGHTS.
      */
-    internal fun addLight(): Boolean {
+    internal fun addLight(graspable: (Vector3f) -> Boolean): Boolean {
         val j = lightCount
         if (j == LightingVariant.MAX_LIGHTS) return false
         extra.reset(j, controls.intensity)
-        lightDrag.add(ExtraLights.freeSpot(lightDrag, Vector3f()))
+        lightDrag.add(ExtraLights.freeSpot(lightDrag, graspable, Vector3f()))
         refreshLighting()
         return true
     }
