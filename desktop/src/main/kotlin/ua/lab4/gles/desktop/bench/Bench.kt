@@ -37,7 +37,8 @@ data class BenchRequest(
 /**
  * Per mode, headless on Mesa, glFinish after every frame: GL and draw calls of a steady frame, bytes allocated per
  * frame without and with the vector probe ([FrameAllocation]), steady ms (median, min, max), the first frame on a
- * fresh context and the first after a mode switch, the frame against a [FullScreenPass] of the same shader
+ * fresh context (and its surface creation) and the first after a mode switch, each workbench switch's figures
+ * ([switchFigures]: the first frame after it, the steady frame before and after), the frame against a [FullScreenPass] of the same shader
  * (fillBoundRatio) and all-highp against the shipped shaders (highpRatio). Prints the table and writes the JSON.
  */
 fun runBench(o: BenchRequest) {
@@ -56,28 +57,43 @@ fun runBench(o: BenchRequest) {
             "bytesPerFrame" to steady.bytesPerFrame,
             "bytesPerProbedFrame" to steady.bytesPerProbedFrame,
             "steadyMs" to mapOf("median" to steady.median, "min" to steady.min, "max" to steady.max),
+            "surfaceCreatedMs" to first.created,
             "firstFrameMs" to first.first,
-            "firstAfterSwitchMs" to first.second,
+            "firstAfterSwitchMs" to first.afterSwitch,
             "fillBoundRatio" to steady.fillBoundRatio,
             "highpRatio" to steady.highpRatio
         )
     }
+    val switches = switchFigures(o)
     printTable(o, renderer, modes)
+    printSwitches(switches)
     o.out.absoluteFile.parentFile?.mkdirs()
-    val json =
-        mapOf("size" to listOf(o.width, o.height), "renderer" to renderer, "frames" to o.frames, "modes" to modes)
+    val json = mapOf(
+        "size" to listOf(o.width, o.height),
+        "renderer" to renderer,
+        "frames" to o.frames,
+        "modes" to modes,
+        "switches" to switchesJson(switches)
+    )
     o.out.writeText(GsonBuilder().setPrettyPrinting().create().toJson(json) + "\n")
     println("wrote ${o.out}")
 }
 
-/** The first frame of [mode] on a fresh context, and its first frame right after a switch from [other]. */
-private fun firstFrames(o: BenchRequest, mode: Mode, other: Mode): Pair<Double, Double> =
-    HeadlessRenderer(o.width, o.height, checked = false).use { r ->
+/** Surface creation (the GL objects and the warm-up), a fresh context's first frame, the first after a switch. */
+private class FirstFrames(val created: Double, val first: Double, val afterSwitch: Double)
+
+/** [FirstFrames] of [mode] on a fresh context, the switch from [other]. */
+private fun firstFrames(o: BenchRequest, mode: Mode, other: Mode): FirstFrames {
+    val start = System.nanoTime()
+    return HeadlessRenderer(o.width, o.height, checked = false).use { r ->
+        GLES30.glFinish()
+        val created = (System.nanoTime() - start) / 1e6
         val first = timed { r.draw(mode, 0.1f) }
         repeat(3) { r.draw(other, 0.2f + it / 60f).also { GLES30.glFinish() } }
         val afterSwitch = timed { r.draw(mode, 0.3f) }
-        first to afterSwitch
+        FirstFrames(created, first, afterSwitch)
     }
+}
 
 /** GL calls and draw calls of one steady frame of [mode] (a counting GL, in a context of its own). */
 private fun callCounts(o: BenchRequest, mode: Mode): Pair<Int, Int> =
@@ -157,19 +173,19 @@ private fun median(values: DoubleArray): Double = values.sorted()[values.size / 
 private fun printTable(o: BenchRequest, renderer: String, modes: Map<String, Map<String, Any>>) {
     println("# $renderer, ${o.width}x${o.height}, ${o.frames} frames")
     println(
-        "%-11s %6s %6s %7s %7s %9s %8s %8s %9s %9s %7s %7s".format(
-            Locale.ROOT, "mode", "calls", "draws", "B/frame", "B/probe", "median ms", "min ms", "max ms", "first ms",
-            "switch ms", "fill x", "highp x"
+        "%-11s %6s %6s %7s %7s %9s %8s %8s %9s %9s %9s %7s %7s".format(
+            Locale.ROOT, "mode", "calls", "draws", "B/frame", "B/probe", "median ms", "min ms", "max ms", "create ms",
+            "first ms", "switch ms", "fill x", "highp x"
         )
     )
     for ((name, m) in modes) {
         @Suppress("UNCHECKED_CAST")
         val s = m["steadyMs"] as Map<String, Double>
         println(
-            "%-11s %6d %6d %7d %7d %9.2f %8.2f %8.2f %9.2f %9.2f %7.2f %7.2f".format(
+            "%-11s %6d %6d %7d %7d %9.2f %8.2f %8.2f %9.2f %9.2f %9.2f %7.2f %7.2f".format(
                 Locale.ROOT, name, m["glCallsPerFrame"], m["drawCallsPerFrame"], m["bytesPerFrame"],
-                m["bytesPerProbedFrame"], s["median"],
-                s["min"], s["max"], m["firstFrameMs"], m["firstAfterSwitchMs"], m["fillBoundRatio"], m["highpRatio"]
+                m["bytesPerProbedFrame"], s["median"], s["min"], s["max"], m["surfaceCreatedMs"], m["firstFrameMs"],
+                m["firstAfterSwitchMs"], m["fillBoundRatio"], m["highpRatio"]
             )
         )
     }

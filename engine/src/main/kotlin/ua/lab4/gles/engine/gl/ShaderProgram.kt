@@ -16,6 +16,8 @@ public class ShaderProgram private constructor(
     /** An already compiled vertex shader (shared by several programs), or null to compile [vertex] here. */
     sharedVertex: Int?,
     vertex: ShaderSource,
+    /** An already compiled fragment shader (shared), or null to compile [fragment] here. */
+    sharedFragment: Int?,
     fragment: ShaderSource,
     /** Attribute name -> the location the shader declares with `layout(location = N)`. */
     attributes: Map<String, Int>,
@@ -29,7 +31,7 @@ public class ShaderProgram private constructor(
         fragment: ShaderSource,
         attributes: Map<String, Int>,
         uniforms: Collection<String>
-    ) : this(gl, null, vertex, fragment, attributes, uniforms)
+    ) : this(gl, null, vertex, null, fragment, attributes, uniforms)
 
     /** Links the already compiled, shared [vertex] (its owner deletes it) with [fragment], compiled here. */
     internal constructor(
@@ -38,7 +40,16 @@ public class ShaderProgram private constructor(
         fragment: ShaderSource,
         attributes: Map<String, Int>,
         uniforms: Collection<String>
-    ) : this(gl, vertex.id, vertex.source, fragment, attributes, uniforms)
+    ) : this(gl, vertex.id, vertex.source, null, fragment, attributes, uniforms)
+
+    /** Links the already compiled, shared [vertex] and [fragment] (their owner deletes them). */
+    internal constructor(
+        gl: Gl,
+        vertex: CompiledShader,
+        fragment: CompiledShader,
+        attributes: Map<String, Int>,
+        uniforms: Collection<String>
+    ) : this(gl, vertex.id, vertex.source, fragment.id, fragment.source, attributes, uniforms)
 
     /** The GL program id. */
     public val id: Int
@@ -48,7 +59,7 @@ public class ShaderProgram private constructor(
     init {
         val vs = sharedVertex ?: compile(gl, GL_VERTEX_SHADER, vertex)
         val fs = try {
-            compile(gl, GL_FRAGMENT_SHADER, fragment)
+            sharedFragment ?: compile(gl, GL_FRAGMENT_SHADER, fragment)
         } catch (e: GlException) {
             if (sharedVertex == null) gl.glDeleteShader(vs)
             throw e
@@ -58,7 +69,7 @@ public class ShaderProgram private constructor(
         gl.glAttachShader(id, fs)
         gl.glLinkProgram(id)
         if (sharedVertex == null) gl.glDeleteShader(vs)
-        gl.glDeleteShader(fs)
+        if (sharedFragment == null) gl.glDeleteShader(fs)
         try {
             if (gl.glGetProgrami(id, GL_LINK_STATUS) == 0) {
                 throw ShaderBuildException("$label did not link: ${gl.glGetProgramInfoLog(id).trim()}")

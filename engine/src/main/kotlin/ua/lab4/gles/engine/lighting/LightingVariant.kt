@@ -91,6 +91,17 @@ public data class LightingVariant(
     }
 
     /**
+     * The programs one workbench switch away from this one (normalized, without this one): the reflection model, the
+     * shading rate and the ambient placement each flipped, and one light more. What the renderer warms up ahead.
+     */
+    public fun neighbours(): List<LightingVariant> = listOfNotNull(
+        copy(reflection = ReflectionModel.entries.first { it != reflection }),
+        copy(shading = ShadingRate.entries.first { it != shading }),
+        copy(ambient = AmbientPlacement.entries.first { it != ambient }),
+        if (lights < MAX_LIGHTS) copy(lights = lights + 1) else null
+    ).map { it.normalized() }.distinct().filter { it != normalized() }
+
+    /**
      * The same picture with the fewest distinct programs: the reflection model only matters with a specular term,
      * the ambient placement only with F(D); otherwise each goes back to its default. With several lights the ambient
      * term stands outside F(D) (each light has its own D; the assignment's formula for several sources).

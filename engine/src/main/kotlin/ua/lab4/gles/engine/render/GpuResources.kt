@@ -10,7 +10,8 @@ import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.scene.Scene
 
 /**
- * Every GL object of the app for ONE context: a [LitProgram] per lighting variant met, the light-point program, and a
+ * Every GL object of the app for ONE context: a [LitProgram] per lighting variant met, a light-point program per
+ * light over one marker mesh, and a
  * [Mesh] per scene object of every mode (all small: switching modes uploads nothing). [lightPointPixels] is drawn
  * within the context's GL_ALIASED_POINT_SIZE_RANGE, asked here once ([LightPoint.drawnPixels]). Built in
  * onSurfaceCreated; after a context loss a new instance is built and the old one is dropped, not closed (its ids
@@ -26,7 +27,16 @@ internal class GpuResources(
 
     /** lit.vert without defines, shared by every per-fragment variant: compiled once per context. */
     private val litVertex: CompiledShader
-    val point: PointProgram
+
+    /** The marker vertices and the compiled marker shaders the [points] share. */
+    private val marker: Mesh
+    private val pointShaders: PointProgram.Shaders
+
+    /** A marker program per light (each keeps its light's uniforms); the first also draws the probe's arrows. */
+    val points: List<PointProgram>
+
+    /** Light 1's marker program, which also draws the probe's arrows. */
+    val point: PointProgram get() = points[0]
     private val meshes: Map<Mode, List<Mesh>>
 
     init {
@@ -37,7 +47,11 @@ internal class GpuResources(
         try {
             litVertex = CompiledShader(gl, GlConstants.GL_VERTEX_SHADER, ShaderSource.load("lit.vert")).also(built::add)
             for (variant in LightingVariant.TERM_SETS) program(variant)
-            point = PointProgram(gl, LightPoint.drawnPixels(lightPointPixels, range[0], range[1])).also(built::add)
+            marker = PointProgram.markerMesh(gl).also(built::add)
+            pointShaders = PointProgram.shaders(gl).also(built::add)
+            val pixels = LightPoint.drawnPixels(lightPointPixels, range[0], range[1])
+            points =
+                List(LightingVariant.MAX_LIGHTS) { PointProgram(gl, pixels, marker, pointShaders).also(built::add) }
             meshes = scenes.mapValues { (_, scene) -> scene.objects.map { Mesh(gl, it.vertices).also(built::add) } }
         } catch (e: RuntimeException) {
             programs.values.forEach { it.close() }
@@ -59,7 +73,9 @@ internal class GpuResources(
 
     override fun close() {
         meshes.values.forEach { list -> list.forEach { it.close() } }
-        point.close()
+        points.forEach { it.close() }
+        pointShaders.close()
+        marker.close()
         programs.values.forEach { it.close() }
         litVertex.close()
     }

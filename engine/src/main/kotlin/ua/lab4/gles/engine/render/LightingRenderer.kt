@@ -5,6 +5,7 @@ import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.gl.GlException
 import ua.lab4.gles.engine.gl.ShaderBuildException
+import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.LightingLab
@@ -146,7 +147,9 @@ public class LightingRenderer(
     /**
      * Draws every scene once into a 1×1 scissor right after the GL objects are built, so the driver compiles each
      * program for real now (drivers compile at first use) and no mode's first frame, nor the first after a switch,
-     * stalls; then one probe arrow, since no scene draws a probe here and the marker program with the depth test and
+     * stalls; with it each program one workbench switch away ([LightingVariant.neighbours]: Blinn-Phong, per vertex,
+     * the ambient placement, a light added), so the first frame after such a switch does not stall either; then each
+     * light's marker program and one probe arrow, since no scene draws a probe here and the marker program with the depth test and
      * culling off is a state of its own (on llvmpipe the first probed frame took 3-4 steady ones before). The scissor is switched off again on every path (an error here must not leave the frame 1×1).
      * Surface creation (or a retry after a failure) only: it allocates.
      */
@@ -157,8 +160,17 @@ public class LightingRenderer(
             val view = Matrix4f()
             for (scene in lab.scenes.values) {
                 drawer.draw(resources, scene, scene.camera.viewMatrix(view), lab.projection, dropLinePixels)
+                for (v in scene.lighting.variant.neighbours()) {
+                    drawer.warmVariant(
+                        resources,
+                        scene,
+                        v,
+                        view,
+                        lab.projection
+                    )
+                }
             }
-            drawer.warmProbe(resources, view, lab.projection)
+            drawer.warmMarkers(resources, view, lab.projection)
         } finally {
             gl.glDisable(GlConstants.GL_SCISSOR_TEST)
         }

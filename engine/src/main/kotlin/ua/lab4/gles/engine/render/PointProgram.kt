@@ -8,8 +8,10 @@ import org.joml.Quaternionf
 import org.joml.Vector3dc
 import org.joml.Vector3fc
 import ua.lab4.gles.engine.geometry.VertexLayout
+import ua.lab4.gles.engine.gl.CompiledShader
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
+import ua.lab4.gles.engine.gl.GlException
 import ua.lab4.gles.engine.gl.Mesh
 import ua.lab4.gles.engine.gl.ShaderProgram
 import ua.lab4.gles.engine.gl.ShaderSource
@@ -25,9 +27,12 @@ import ua.lab4.gles.engine.gl.ShaderSource
  *   any side but end-on) placed, turned and scaled per arrow, drawn over the scene.
  * [begin] takes the pixel to keep clear ("hole", window coordinates): no marker fragment is written within its
  * radius, so the probed pixel always shows the lit surface. Uniforms are sent only when they change
- * ([UniformCache]); no allocation per frame. GL thread only.
+ * ([UniformCache]); no allocation per frame. The [marker] vertices ([markerMesh]) are shared: each light has a
+ * program of its own over them (a program keeps its light's uniforms, so a steady frame sends none), and the caller
+ * owns and closes the mesh. GL thread only.
  */
-internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link(gl)) {
+internal class PointProgram(gl: Gl, pointPixels: Float, private val marker: Mesh, shaders: Shaders) :
+    CameraProgram(gl, link(gl, shaders)) {
     private val color = program.uniform("vColor")
     private val hole = program.uniform("uHole")
     private val pull = program.uniform("uPull")
@@ -35,7 +40,6 @@ internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link
     private val topWidth = program.uniform("uTopWidth")
     private val footRadiusPixels = pointPixels * FOOT_RADIUS
     private val lightRadiusPixels = pointPixels * 0.5f
-    private val marker = Mesh(gl, MARKER, GlConstants.GL_POINTS)
     private val transform = Matrix4f()
     private val turn = Quaternionf()
     private val holeValue = org.joml.Vector3f()
@@ -50,13 +54,22 @@ internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link
 
     /**
      * Makes the program current for this frame's markers; the pixel around window point ([holeX], [holeY]) (origin
-     * bottom-left, as gl_FragCoord) is kept clear when [keepClear], else nothing is.
+     * bottom-left, as gl_FragCoord) is kept clear when [keepClear], else nothing is. Binds the [marker] vertices
+     * unless [bound] says another marker program of this frame already did.
      */
-    fun begin(viewMatrix: Matrix4fc, projectionMatrix: Matrix4fc, keepClear: Boolean, holeX: Float, holeY: Float) {
+    @Suppress("LongParameterList")
+    fun begin(
+        viewMatrix: Matrix4fc,
+        projectionMatrix: Matrix4fc,
+        keepClear: Boolean,
+        holeX: Float,
+        holeY: Float,
+        bound: Boolean = false
+    ) {
         useCamera(viewMatrix, projectionMatrix)
         if (keepClear) holeValue.set(holeX, holeY, holePixels) else holeValue.set(0f)
         uniforms.vector3(hole, holeValue, Vec3Slot.HOLE.ordinal)
-        marker.bind()
+        if (!bound) marker.bind()
     }
 
     /**
@@ -111,9 +124,12 @@ internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link
         marker.drawBound(GlConstants.GL_TRIANGLES, ARROW_FIRST, ARROW_VERTICES)
     }
 
-    override fun close() {
-        marker.close()
-        super.close()
+    /** The compiled marker shaders the programs of a context share. */
+    class Shaders(val vertex: CompiledShader, val fragment: CompiledShader) : AutoCloseable {
+        override fun close() {
+            vertex.close()
+            fragment.close()
+        }
     }
 
     /** [UniformCache] slots per kind: a value's slot is its ordinal (the mat4 ones are [CameraProgram]'s). */
@@ -145,11 +161,26 @@ internal class PointProgram(gl: Gl, pointPixels: Float) : CameraProgram(gl, link
         private const val ARROW_FIRST = RIBBON_VERTICES + 2
         private const val ARROW_VERTICES = 18
 
+        /** point.vert and point.frag compiled once per context for every [PointProgram] (the caller closes them). */
+        fun shaders(gl: Gl): Shaders {
+            val vertex = CompiledShader(gl, GlConstants.GL_VERTEX_SHADER, ShaderSource.load("point.vert"))
+            val fragment = try {
+                CompiledShader(gl, GlConstants.GL_FRAGMENT_SHADER, ShaderSource.load("point.frag"))
+            } catch (e: GlException) {
+                vertex.close()
+                throw e
+            }
+            return Shaders(vertex, fragment)
+        }
+
+        /** The marker vertices every [PointProgram] of a context draws from (the caller closes it). */
+        fun markerMesh(gl: Gl): Mesh = Mesh(gl, MARKER, GlConstants.GL_POINTS)
+
         /** point.vert + point.frag, with every uniform this class sets. */
-        private fun link(gl: Gl) = ShaderProgram(
+        private fun link(gl: Gl, shaders: Shaders) = ShaderProgram(
             gl,
-            ShaderSource.load("point.vert"),
-            ShaderSource.load("point.frag"),
+            shaders.vertex,
+            shaders.fragment,
             mapOf("vPosition" to VertexLayout.POSITION_LOCATION, "vMarker" to VertexLayout.NORMAL_LOCATION),
             CAMERA_UNIFORMS + listOf("uPointSize", "vColor", "uHole", "uPull", "uLineTop", "uTopWidth")
         )

@@ -5,6 +5,7 @@ import org.joml.Vector3fc
 import org.joml.Vector4f
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
+import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.LightingLab
@@ -47,20 +48,49 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         val origin = if (probed) scene.probe.worldPoint(scene) else null
         val keepClear = origin != null && projectProbe(origin)
         markers.begin(view, projection, keepClear, probeWindow[0], probeWindow[1])
-        if (scene.drawsLight) {
+        val lightPrograms = if (scene.drawsLight) lights.count else 0
+        if (lightPrograms > 0) {
             val pixelWorld = 2f / (projection.m11() * lab.height)
-            for (j in 0 until lights.count) {
-                markers.drawLight(lights.position(j), lights.pointColor(j), scene.camera.eye, pixelWorld, linePixels)
+            for (j in 0 until lightPrograms) {
+                // Each light draws with its own marker program: its uniforms stay as they were, none is sent.
+                val m = resources.points[j]
+                if (j > 0) m.begin(view, projection, keepClear, probeWindow[0], probeWindow[1], bound = true)
+                m.drawLight(lights.position(j), lights.pointColor(j), scene.camera.eye, pixelWorld, linePixels)
             }
         }
-        if (origin != null) drawProbe(markers, origin, scene.camera.eye)
+        if (origin != null) {
+            if (lightPrograms > 1) markers.begin(view, projection, keepClear, probeWindow[0], probeWindow[1], true)
+            drawProbe(markers, origin, scene.camera.eye)
+        }
     }
 
     /**
-     * One probe arrow at the world origin with the probe's GL state (the warm-up's 1×1 scissor: the driver builds
-     * that state at first use, and no scene's draw reaches it without a probe). Allocation-free.
+     * [scene]'s first object drawn with [variant]'s program (the warm-up's 1×1 scissor): the driver builds a program
+     * at its first draw, so a switch to it later does not stall its first frame.
      */
-    fun warmProbe(resources: GpuResources, view: Matrix4fc, projection: Matrix4fc) {
+    fun warmVariant(
+        resources: GpuResources,
+        scene: Scene,
+        variant: LightingVariant,
+        view: Matrix4fc,
+        projection: Matrix4fc
+    ) {
+        val program = resources.program(variant)
+        program.beginFrame(view, projection, scene.lighting, scene.lights, scene.camera.eye)
+        program.setObject(scene.objects[0].model, scene.surfaceColorOf(0))
+        resources.meshes(scene.mode)[0].draw()
+    }
+
+    /**
+     * Every light's marker program draws a light, then one probe arrow at the world origin with the probe's GL state
+     * (the warm-up's 1×1 scissor: the driver builds a program and a state at first use, and no scene's draw reaches
+     * the extra lights' programs or the probe's state here). Allocation-free.
+     */
+    fun warmMarkers(resources: GpuResources, view: Matrix4fc, projection: Matrix4fc) {
+        for (j in resources.points.indices) {
+            resources.points[j].begin(view, projection, false, 0f, 0f)
+            resources.points[j].drawLight(WARM_LIGHT, WARM_LIGHT, WARM_ORIGIN, 1f, 1f)
+        }
         val markers = resources.point
         markers.begin(view, projection, true, 0f, 0f)
         gl.glDisable(GlConstants.GL_DEPTH_TEST)
@@ -105,6 +135,7 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         /** Probe arrows are this fraction of their distance from the eye: the same size on screen anywhere. */
         const val ARROW_PER_DISTANCE: Float = 0.22f
         private val WARM_ORIGIN = org.joml.Vector3f()
+        private val WARM_LIGHT = org.joml.Vector3f(1f)
         private val WARM_DIRECTION = org.joml.Vector3d(0.0, 1.0, 0.0)
     }
 }

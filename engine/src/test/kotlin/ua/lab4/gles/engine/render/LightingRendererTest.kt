@@ -160,17 +160,30 @@ class LightingRendererTest {
     }
 
     @Test
-    fun `surface creation compiles 6 shaders and draws every program once, into a 1x1 scissor`() {
+    fun `surface creation compiles 19 shaders and draws every program once, into a 1x1 scissor`() {
         val gl = RecordingGl()
         val renderer = LightingRenderer(gl)
         renderer.onSurfaceCreated()
-        assertEquals(6, gl.count("glCompileShader"), "lit.vert once, phong.frag x3, point.vert, point.frag")
+        // The 3 term sets the modes draw; one switch away: Blinn-Phong x2 (the modes with a highlight), per vertex x3
+        // (each with its own lit.vert), ambient outside x2 (the attenuated sets), a second light x3.
+        assertEquals(
+            19,
+            gl.count("glCompileShader"),
+            "lit.vert once, phong.frag x(3 + 10), lit.vert x3 per vertex, point.vert, point.frag"
+        )
+        assertEquals(13 + 4, gl.count("glCreateProgram"), "13 lit programs, a marker program per light")
         assertEquals(1, gl.count("glScissor"))
         assertEquals(3, gl.count("glDisable"), "the probe arrow's depth test and culling, then the scissor test")
         assertEquals(gl.count("glDisable") - 1, gl.count("glEnable") - 3, "what the arrow turns off is on again")
         val objects = renderer.lab.scenes.values.sumOf { it.objects.size }
         val markers = renderer.lab.scenes.values.count { it.drawsLight }
-        assertEquals(objects + 2 * markers + 1, gl.count("glDrawArrays"), "every mesh of every mode, one arrow")
+        // Each scene's first mesh once per program one switch away: Diffuse 3, Specular 3, Pyramid 4, Nine Cubes 3.
+        val neighbourDraws = 13
+        assertEquals(
+            objects + 2 * markers + neighbourDraws + 2 * 4 + 1,
+            gl.count("glDrawArrays"),
+            "every mesh of every mode, the programs one switch away, each light's marker program, one arrow"
+        )
         assertTrue(gl.count("glUseProgram") >= variantCount + 1, "every program used")
         assertNull(renderer.failure)
     }

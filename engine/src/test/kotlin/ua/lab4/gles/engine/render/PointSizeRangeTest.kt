@@ -6,6 +6,7 @@ import org.junit.jupiter.params.ParameterizedTest
 import org.junit.jupiter.params.provider.CsvSource
 import ua.lab4.gles.engine.gl.Gl
 import ua.lab4.gles.engine.gl.GlConstants
+import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.testing.RecordingGl
 
@@ -35,7 +36,8 @@ class PointSizeRangeTest {
         val gl = PointSizeWatch(recording)
         LightingRenderer(gl, lightPointPixels = requested).onSurfaceCreated()
         assertEquals(listOf(GlConstants.GL_ALIASED_POINT_SIZE_RANGE), gl.asked, "asked once, for the point range")
-        return gl.pointSizes.single()
+        assertEquals(LightingVariant.MAX_LIGHTS, gl.pointSizes.size, "one marker program per light")
+        return gl.pointSizes.distinct().single()
     }
 
     @ParameterizedTest(name = "{0} px asked on a GL drawing {1}..{2} -> {3} px")
