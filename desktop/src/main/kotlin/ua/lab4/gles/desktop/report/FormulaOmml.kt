@@ -5,14 +5,18 @@ import ua.lab4.gles.engine.lighting.FormulaDefinition
 import ua.lab4.gles.engine.lighting.FormulaTerm
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingFormula
+import ua.lab4.gles.engine.lighting.ReflectionModel
+import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.lighting.TermKind
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /**
  * The engine's [LightingFormula] as a Word equation (OMML), the report's rendering of the one model the app's hint
- * renders as text (FormulaText): C_res = F(D)·(K_a C_a C_p + K_d cos θ C C_p + K_s cos^p α C), then F(D), C, C_a, C_p
- * as the formula defines them, with the numbers in [ReportLanguage]'s notation (0,30 in Ukrainian).
+ * renders as text (FormulaText): C_res = F(D)·(K_a C_a C_p + K_d cos θ C C_p + K_s cos^p α C) (the ambient term
+ * outside F(D) when the formula says so; with several lights K_a C_a C_p + Σ_j F(D_j)·(…), each light's symbols
+ * indexed j), then F(D), C, C_a, C_p as the formula defines them and what its options change (j's range, Blinn-Phong's
+ * cos α, the per-vertex blend), with the numbers in [ReportLanguage]'s notation (0,30 in Ukrainian).
  */
 object FormulaOmml {
     /** The defaults of every mode, in the assignment's order (what each mode draws when it opens). */
@@ -20,34 +24,71 @@ object FormulaOmml {
 
     /** [formula] as the OMML content of one equation. */
     fun of(formula: LightingFormula, language: ReportLanguage): String {
-        val sum = if (formula.terms.isEmpty()) {
-            Omml.upright("0")
-        } else {
-            formula.terms.joinToString(Omml.upright("+")) { term(it, language) }
-        }
         val result = Omml.sub(Omml.italic("C"), Omml.italic("res")) + Omml.upright("=")
-        val left = if (formula.dimmed) result + F_OF_D + Omml.upright("⋅") + Omml.delimited(sum) else result + sum
-        val parts = listOf(left) + formula.definitions.map { definition(it, language) }
+        val parts = listOf(result + sum(formula, language)) +
+            formula.definitions.map { definition(it, language, formula.lights) } + options(formula)
         return parts.joinToString(Omml.upright(",") + Omml.QUAD)
     }
 
-    private fun term(t: FormulaTerm, l: ReportLanguage): String {
+    /** The right-hand side, as FormulaText writes it. */
+    private fun sum(formula: LightingFormula, l: ReportLanguage): String {
+        val several = formula.lights > 1
+        fun joined(terms: List<FormulaTerm>) = terms.joinToString(PLUS) { term(it, l, several) }
+        if (formula.terms.isEmpty()) return Omml.upright("0")
+        val (ambient, rest) = formula.terms.partition { it.kind == TermKind.AMBIENT }
+        val ambientPlus = if (ambient.isEmpty()) "" else joined(ambient) + PLUS
+        if (several && rest.isNotEmpty()) {
+            val dim = if (formula.dimmed) Omml.italic("F") + Omml.delimited(indexed("D", true)) + DOT else ""
+            return ambientPlus + Omml.sub(Omml.upright("∑"), Omml.italic("j")) + dim + Omml.delimited(joined(rest))
+        }
+        if (!formula.dimmed) return joined(formula.terms)
+        if (!formula.ambientOutside) return F_OF_D + DOT + Omml.delimited(joined(formula.terms))
+        return if (rest.isEmpty()) joined(ambient) else ambientPlus + F_OF_D + DOT + Omml.delimited(joined(rest))
+    }
+
+    /** What the options change: j's range, Blinn-Phong's cos α, the per-vertex blend. */
+    private fun options(formula: LightingFormula): List<String> = buildList {
+        if (formula.lights > 1) add(Omml.italic("j") + Omml.upright("=1…${formula.lights}"))
+        if (formula.reflection == ReflectionModel.BLINN_PHONG) {
+            val lv = Omml.italic("L") + PLUS + Omml.italic("V")
+            add(
+                Omml.upright("cos") + Omml.italic("α") + Omml.upright("=") + Omml.italic("N") + DOT + Omml.italic("H") +
+                    Omml.upright(",") + Omml.QUAD + Omml.italic("H") + Omml.upright("=") +
+                    Omml.fraction(lv, Omml.delimited(lv, "|", "|"))
+            )
+        }
+        if (formula.shading == ShadingRate.PER_VERTEX) {
+            val at = { i: String -> Omml.sub(Omml.italic("C"), Omml.italic("res")) + Omml.delimited(i) }
+            add(
+                at(Omml.italic("P")) + Omml.upright("=") +
+                    (1..3).joinToString(PLUS) {
+                        Omml.sub(Omml.italic("w"), Omml.upright("$it")) + at(symbol("P", "$it"))
+                    }
+            )
+        }
+    }
+
+    /** [letter] indexed j when [several] lights are summed. */
+    private fun indexed(letter: String, several: Boolean) =
+        if (several) Omml.sub(Omml.italic(letter), Omml.italic("j")) else Omml.italic(letter)
+
+    private fun term(t: FormulaTerm, l: ReportLanguage, several: Boolean): String {
         val k = t.coefficient?.let { number(it, l) }
-        val light = Omml.italic("C")
+        val light = indexed("C", several)
         val surface = Omml.sub(Omml.italic("C"), Omml.italic("p"))
         return when (t.kind) {
             TermKind.AMBIENT -> (k ?: symbol("K", "a")) + Omml.sub(Omml.italic("C"), Omml.italic("a")) + surface
 
-            TermKind.DIFFUSE -> (k ?: symbol("K", "d")) + Omml.upright("cos") + Omml.italic("θ") + light + surface
+            TermKind.DIFFUSE -> (k ?: symbol("K", "d")) + Omml.upright("cos") + indexed("θ", several) + light + surface
 
             TermKind.SPECULAR -> {
                 val p = t.exponent?.let { power(it, l) } ?: Omml.italic("p")
-                (k ?: symbol("K", "s")) + Omml.sup(Omml.upright("cos"), p) + Omml.italic("α") + light
+                (k ?: symbol("K", "s")) + Omml.sup(Omml.upright("cos"), p) + indexed("α", several) + light
             }
         }
     }
 
-    private fun definition(d: FormulaDefinition, l: ReportLanguage): String = when (d) {
+    private fun definition(d: FormulaDefinition, l: ReportLanguage, lights: Int): String = when (d) {
         is FormulaDefinition.Attenuation -> {
             val kq = d.kq?.let { number(it, l) } ?: symbol("k", "q")
             F_OF_D + Omml.upright("=") +
@@ -58,7 +99,8 @@ object FormulaOmml {
         }
 
         is FormulaDefinition.Light ->
-            Omml.italic("C") + Omml.upright("=") + Omml.upright(l.number(d.intensity.toDouble(), 1)) +
+            (if (lights > 1) symbol("C", "1") else Omml.italic("C")) + Omml.upright("=") +
+                Omml.upright(l.number(d.intensity.toDouble(), 1)) +
                 Omml.upright("⋅") + rgb(d.color, l)
 
         FormulaDefinition.AmbientIsLight -> Omml.sub(Omml.italic("C"), Omml.italic("a")) + Omml.upright("=") +
@@ -91,5 +133,7 @@ object FormulaOmml {
     }
 
     private val F_OF_D = Omml.italic("F") + Omml.delimited(Omml.italic("D"))
+    private val PLUS = Omml.upright("+")
+    private val DOT = Omml.upright("⋅")
     private const val WHOLE_EPSILON = 0.05f
 }
