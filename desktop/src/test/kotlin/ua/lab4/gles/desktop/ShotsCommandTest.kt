@@ -3,10 +3,13 @@ package ua.lab4.gles.desktop
 import java.io.File
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertFalse
 import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.cli.Cli
+import ua.lab4.gles.desktop.shots.ExtraLight
+import ua.lab4.gles.desktop.shots.LightOptions
 import ua.lab4.gles.desktop.shots.ShotsCommand
 import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.Lighting
@@ -80,11 +83,54 @@ class ShotsCommandTest {
     }
 
     @Test
+    fun `lights 2-4 are read in order, each with its colour and intensity or the engine's own`() {
+        val o = shotRequest(
+            "--mode", "pyramid", "--light2", "1,1.5,-1", "--light2-color", "1, 0.5, 0", "--light2-intensity", "2",
+            "--light3", "-1,1,1", "--light3-intensity", "0", "--light4", "0,2,0", "--light4-color", "0,0,1"
+        )
+        assertEquals(
+            listOf(
+                ExtraLight(Vector3f(1f, 1.5f, -1f), Vector3f(1f, 0.5f, 0f), 2f),
+                ExtraLight(Vector3f(-1f, 1f, 1f), null, 0f),
+                ExtraLight(Vector3f(0f, 2f, 0f), Vector3f(0f, 0f, 1f), null)
+            ),
+            o.lights
+        )
+        assertEquals(emptyList<ExtraLight>(), shotRequest().lights)
+        assertEquals(1, shotRequest("--light2", "0,1,0").lights.size, "every mode: Nine Cubes keeps its one")
+        assertFalse(LightOptions.addsLights(Mode.NINE_CUBES))
+        assertTrue(Mode.entries.filter { it != Mode.NINE_CUBES }.all(LightOptions::addsLights))
+    }
+
+    @Test
+    fun `a light out of order, a colour without its light or Nine Cubes with lights is one line naming the flag`() {
+        val cases = mapOf(
+            arrayOf("--light3", "0,1,0") to "--light3 needs --light2 first",
+            arrayOf("--light2", "0,1,0", "--light4", "0,1,0") to "--light4 needs --light3 first",
+            arrayOf("--light2-color", "1,0,0") to "--light2-color needs --light2 x,y,z",
+            arrayOf("--light2", "0,1,0", "--light3-intensity", "1") to "--light3-intensity needs --light3 x,y,z",
+            arrayOf("--light2", "0,1,0", "--light2-intensity", "5.5") to "--light2-intensity wants a number 0-5",
+            arrayOf("--mode", "cubes", "--light2", "0,1,0") to "cubes has one light, the camera's"
+        )
+        for ((args, message) in cases) {
+            val result = Cli.parseCaptured(ShotsCommand(), *args)
+            assertEquals(Cli.BAD_ARGUMENT, result.exitCode, args.joinToString(" "))
+            assertEquals(1, result.stderr.trimEnd().lines().size, result.stderr)
+            assertTrue(result.stderr.contains(message), "${args.joinToString(" ")}: ${result.stderr}")
+        }
+    }
+
+    @Test
     fun `--help is the usage on stdout with exit 0`() {
         val result = Cli.parseCaptured(ShotsCommand(), "--help")
         assertEquals(0, result.exitCode)
         assertTrue(result.stdout.startsWith("Usage: ./lab4 shots"), result.stdout)
         assertTrue(result.stdout.contains("--shininess=P"), result.stdout)
+        for (n in 2..4) {
+            for (flag in listOf("--light$n=x,y,z", "--light$n-color=r,g,b", "--light$n-intensity=I")) {
+                assertTrue(result.stdout.contains(flag), "$flag in ${result.stdout}")
+            }
+        }
         assertEquals("", result.stderr)
     }
 
@@ -114,7 +160,15 @@ class ShotsCommandTest {
             arrayOf("--reflection", "cook-torrance"),
             arrayOf("--shading", "pixel"),
             arrayOf("--shading"),
-            arrayOf("--size", "100x100", "--probe", "100,5")
+            arrayOf("--size", "100x100", "--probe", "100,5"),
+            arrayOf("--light2", "1,2"),
+            arrayOf("--light2", "0,1,0", "--light2-color", "1,1,2"),
+            arrayOf("--light2", "0,1,0", "--light2-intensity", "NaN"),
+            arrayOf("--light2", "0,1,0", "--light2-intensity", "-1"),
+            arrayOf("--light2", "0,1,0", "--light2-intensity"),
+            arrayOf("--light4", "0,1,0"),
+            arrayOf("--light3-color", "1,0,0"),
+            arrayOf("--mode", "cubes", "--light2", "0,1,0")
         )) {
             val result = Cli.parseCaptured(ShotsCommand(), *args)
             val what = args.joinToString(" ")

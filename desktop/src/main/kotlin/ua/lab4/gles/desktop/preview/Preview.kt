@@ -30,7 +30,7 @@ import org.lwjgl.system.MemoryStack
 import ua.lab4.gles.desktop.gl.LwjglGl
 import ua.lab4.gles.desktop.gl.withGlesDriver
 import ua.lab4.gles.engine.gl.CheckedGl
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.lighting.ProbeText
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
@@ -38,8 +38,8 @@ import ua.lab4.gles.engine.scene.AnimationClock
 /**
  * `./lab4 preview` ([PreviewCommand]): the app's renderer in a [width] × [height] desktop window (GLFW, OpenGL ES 3.2
  * through EGL). The mouse plays the touch screen ([MouseTouch]); keys 1-4 pick the mode, the workbench keys
- * ([WorkbenchKeys]) change the lighting and the probe (its numbers are printed when it is placed and when they
- * change; the turning Pyramid's only once); Esc quits. Like the app, it redraws continuously only in
+ * ([WorkbenchKeys]) change the lighting, the lights ([LightKeys]) and the probe (its numbers, every light's, are
+ * printed when it is placed and when they change; the turning Pyramid's only once); Esc quits. Like the app, it redraws continuously only in
  * Pyramid mode and otherwise after input. Main thread only (it is this program's GL thread).
  */
 fun runPreview(width: Int = DEFAULT_WIDTH, height: Int = DEFAULT_HEIGHT) {
@@ -57,12 +57,13 @@ fun runPreview(width: Int = DEFAULT_WIDTH, height: Int = DEFAULT_HEIGHT) {
     val mouse = MouseTouch(window, renderer.lab)
     mouse.onResize = { w, h -> renderer.onSurfaceChanged(w, h) }
     mouse.install()
-    PreviewKeys(window, renderer.lab, endDrag = mouse::end).install()
+    val keys = PreviewKeys(window, renderer.lab, endDrag = mouse::end).apply { install() }
 
     val probe = ProbePrinter()
     while (!glfwWindowShouldClose(window)) {
         renderer.drawFrame(clock.elapsedSeconds())
         probe.afterFrame(renderer)
+        keys.afterFrame()
         glfwSwapBuffers(window)
         if (renderer.lab.scene.animates) glfwPollEvents() else glfwWaitEventsTimeout(IDLE_WAIT_SECONDS)
     }
@@ -105,18 +106,20 @@ private fun openWindow(width: Int, height: Int): Long {
 }
 
 /**
- * Prints the probe's numbers when it is placed and when they change (the turning Pyramid's only once, when placed).
+ * Prints the probe's numbers, a line per light and their sum when there are several ([ProbeText.lines]), when it is
+ * placed and when they change (the turning Pyramid's only once, when placed).
  */
 private class ProbePrinter {
-    private val printed = PhongTerms()
+    private val printed = ProbeReading()
     private var printedShown = false
 
     fun afterFrame(renderer: LightingRenderer) {
-        val moved = printed.color != renderer.probeTerms.color && !renderer.lab.scene.animates
+        val reading = renderer.probeReading
+        val moved = !printed.sameAs(reading) && !renderer.lab.scene.animates
         if (renderer.probeShown && (!printedShown || moved)) {
-            println("probe: ${ProbeText.line(renderer.probeTerms)}")
+            println("probe: ${ProbeText.lines(reading).joinToString("\n  ")}")
             System.out.flush()
-            printed.set(renderer.probeTerms)
+            printed.set(reading)
         }
         printedShown = renderer.probeShown
     }

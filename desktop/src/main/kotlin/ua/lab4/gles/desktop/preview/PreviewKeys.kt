@@ -10,9 +10,10 @@ import ua.lab4.gles.engine.scene.LightingLab
 
 /**
  * The preview's keyboard: Esc closes the [window], the mode keys ([ModeKeys]) pick a mode, the workbench keys
- * ([WorkbenchKeys]) change the current scene (each change printed with the formula). A key first ends the drag in
- * progress ([endDrag]); the window title follows ([PreviewTitle]). GLFW callbacks run on the main thread, which is
- * the GL thread here.
+ * ([WorkbenchKeys], [LightKeys]) change the current scene (each change printed with the formula and, with several
+ * lights, how many and which is selected). A key first ends the drag in progress ([endDrag]); the window title
+ * follows ([PreviewTitle]), also when a drag selects another light ([afterFrame]). GLFW callbacks run on the main
+ * thread, which is the GL thread here.
  */
 class PreviewKeys(private val window: Long, private val lab: LightingLab, private val endDrag: () -> Unit) {
     fun install() {
@@ -31,11 +32,26 @@ class PreviewKeys(private val window: Long, private val lab: LightingLab, privat
             lab.select(mode)
         } else {
             val change = WorkbenchKeys.apply(lab, key) ?: return
-            println("${ModeKeys.title(lab.mode)}: $change\n${FormulaText.of(lab.scene.controls)}")
+            val lights = LightKeys.state(lab)?.let { " ($it)" } ?: ""
+            val formula = FormulaText.of(lab.scene.controls, lab.scene.lightCount)
+            println("${ModeKeys.title(lab.mode)}: $change$lights\n$formula")
             System.out.flush()
         }
         updateTitle()
     }
 
-    fun updateTitle() = glfwSetWindowTitle(window, PreviewTitle.of(lab))
+    /** The lights' count and selection the title shows (a drag selects the light it moves). */
+    private var titledLights = -1
+    private var titledSelection = -1
+
+    /** After each frame: retitles the window when a drag selected another light (no allocation otherwise). */
+    fun afterFrame() {
+        if (lab.scene.lightCount != titledLights || lab.scene.selectedLight != titledSelection) updateTitle()
+    }
+
+    fun updateTitle() {
+        titledLights = lab.scene.lightCount
+        titledSelection = lab.scene.selectedLight
+        glfwSetWindowTitle(window, PreviewTitle.of(lab))
+    }
 }

@@ -4,16 +4,20 @@ import ua.lab4.gles.engine.lighting.FormulaText
 import ua.lab4.gles.engine.scene.AdjustTarget
 import ua.lab4.gles.engine.scene.LightingLab
 
-/** The preview window's title for the lab's state now: the mode, the probe, the formula, the gestures and keys. */
+/**
+ * The preview window's title for the lab's state now: the mode, the probe, the lights (how many, which is selected,
+ * when there are several), the formula, the gestures and keys.
+ */
 object PreviewTitle {
     fun of(lab: LightingLab): String {
         val probe = if (lab.probing) "PROBE ON (click a surface) — " else ""
-        val formula = FormulaText.of(lab.scene.controls).lineSequence().first()
+        val formula = FormulaText.of(lab.scene.controls, lab.scene.lightCount).lineSequence().first()
+        val lights = LightKeys.state(lab)?.let { "$it — " } ?: ""
         val adjusts = when (lab.scene.adjusts) {
             AdjustTarget.LIGHT_HEIGHT -> "height"
             AdjustTarget.CAMERA_PITCH -> "pitch"
         }
-        return "Lab4_GLES — ${ModeKeys.title(lab.mode)} — $probe$formula — ${ModeKeys.gestures(lab.mode)}; " +
+        return "Lab4_GLES — ${ModeKeys.title(lab.mode)} — $probe$lights$formula — ${ModeKeys.gestures(lab.mode)}; " +
             "drag in the right edge strip (or right-drag, wheel): $adjusts — keys 1-4: mode, " +
             "${WorkbenchKeys.SUMMARY}, Esc: quit"
     }

@@ -40,16 +40,19 @@ import ua.lab4.gles.engine.scene.LightingLab
  * Q/A Ka up/down, W/S Kd, E/D Ks (0.05 steps), R/F p (×/÷ 1.25), T/G kq (0.05), Y/H I (0.1);
  * Z, X, C, V switch ambient, diffuse, specular, F(D); L and K cycle the light's and the surface's colour;
  * O puts the ambient term outside F(D) or back inside, B switches Phong | Blinn-Phong, N per fragment | per vertex;
- * P the probe switch (a click or drag then probes), Backspace clears the probe. Values stop at their ranges; a
+ * P the probe switch (a click or drag then probes), Backspace clears the probe; + and − add and remove lights
+ * ([LightKeys], which also has L and Y/H while a light past light 1 is selected). Values stop at their ranges; a
  * coefficient's key switches its term on by the engine's rule ([Coefficient.set]), as the app's sliders do.
  */
 object WorkbenchKeys {
     /** The keys, for the window title and `--help`. */
     const val SUMMARY = "5-9 presets, Q/A W/S E/D Ka Kd Ks, R/F p, T/G kq, Y/H I, Z X C V terms, " +
-        "L/K colours, O ambient in/out of F(D), B Blinn-Phong, N per vertex, P probe, Backspace clear"
+        "L/K colours, O ambient in/out of F(D), B Blinn-Phong, N per vertex, P probe, Backspace clear, " +
+        LightKeys.SUMMARY
 
     /** Applies [key]; returns what changed (one line), or null when the key is not a workbench key. */
     fun apply(lab: LightingLab, key: Int): String? {
+        LightKeys.apply(lab, key)?.let { return it }
         if (key in GLFW_KEY_5..GLFW_KEY_9) {
             val preset = LightingPreset.entries[key - GLFW_KEY_5]
             lab.applyPreset(preset)
@@ -96,7 +99,8 @@ object WorkbenchKeys {
     )
 
     /** Every key [apply] answers (the presets, the probe's two, the controls' edits). */
-    val keys: Set<Int> = (GLFW_KEY_5..GLFW_KEY_9).toSet() + GLFW_KEY_P + GLFW_KEY_BACKSPACE + controlEdits.keys
+    val keys: Set<Int> =
+        (GLFW_KEY_5..GLFW_KEY_9).toSet() + GLFW_KEY_P + GLFW_KEY_BACKSPACE + controlEdits.keys + LightKeys.keys
 
     /** [c] with [k] moved [by] (rounded to 0.01, stopped at its range); the engine's rule switches its term on. */
     private fun step(c: LightingControls, k: Coefficient, by: Float) =
@@ -105,7 +109,8 @@ object WorkbenchKeys {
     /** The other of a two-way choice. */
     private fun <E> other(e: E, entries: List<E>): E = entries[(entries.indexOf(e) + 1) % entries.size]
 
-    private fun next(s: ColorSwatch?): ColorSwatch =
+    /** The swatch after [s] (the first after none), round the list: the L and K keys' cycle. */
+    internal fun next(s: ColorSwatch?): ColorSwatch =
         ColorSwatch.entries[((s?.ordinal ?: -1) + 1) % ColorSwatch.entries.size]
 
     /** Own colours, then each swatch, then own again. */

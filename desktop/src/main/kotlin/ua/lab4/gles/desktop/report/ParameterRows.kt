@@ -13,8 +13,8 @@ import ua.lab4.gles.engine.scene.Scene
  * ([FigureFacts]): under drawn screens the mode's start values and the light where it starts (what they are drawn
  * with); under the student's screenshots without a JSON only what the picture cannot contradict, the mode's
  * coefficients (the light «not recorded»; Nine Cubes' is always at the camera); under the app's report shots
- * exactly what each shot's JSON records: the coefficients, the light, and F(D) at the point on the floor (y = 0)
- * under the light, D its height. One row per distinct state, the shots' names first when they differ.
+ * exactly what each shot's JSON records: the coefficients, the light (every light, numbered, when there are
+ * several), and F(D) at the point on the floor (y = 0) under light 1, D its height. One row per distinct state, the shots' names first when they differ.
  * Numbers: two decimals in the language's notation, «–» for what the mode does not use.
  */
 object ParameterRows {
@@ -55,11 +55,15 @@ object ParameterRows {
         )
     }
 
+    /** Light 1's place «(x; y; z)»; with several lights each one's, numbered: «1: (…), 2: (…)». */
     private fun place(scene: Scene, texts: ReportTexts): String {
         if (!scene.drawsLight) return texts.lightAtEye
-        val l = scene.light
         fun n(x: Float) = texts.language.number(x.toDouble())
-        return "(${n(l.x())}; ${n(l.y())}; ${n(l.z())})"
+        val lights = scene.lights
+        val places = (0 until lights.count).map { j ->
+            lights.position(j).let { l -> "(${n(l.x())}; ${n(l.y())}; ${n(l.z())})" }
+        }
+        return places.singleOrNull() ?: places.withIndex().joinToString(", ") { (j, p) -> "${j + 1}: $p" }
     }
 
     /** F(D) at the floor point under the light (the foot of its drop line), with D; «–» where nothing dims it. */

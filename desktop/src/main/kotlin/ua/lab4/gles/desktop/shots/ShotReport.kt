@@ -4,9 +4,12 @@ import com.google.gson.GsonBuilder
 import java.io.File
 import org.joml.Vector3fc
 import ua.lab4.gles.engine.scene.LightingLab
+import ua.lab4.gles.engine.scene.Scene
 
 /**
- * The JSON written beside each screenshot: exactly what was rendered (matrices column-major, as uploaded).
+ * The JSON written beside each screenshot: exactly what was rendered (matrices column-major, as uploaded). Light 1
+ * keeps the keys it had before there were several (`light`, `lightHue`, `intensity`, `lightColor`); `lights` lists
+ * every light ([lights]), `selectedLight` the one the height and colour controls act on (0: light 1).
  */
 object ShotReport {
     private val gson = GsonBuilder().setPrettyPrinting().serializeSpecialFloatingPointValues().create()
@@ -31,6 +34,8 @@ object ShotReport {
             "surfaceColors" to scene.objects.indices.map { vec(scene.surfaceColorOf(it)) },
             "lightHue" to vec(c.lightColor),
             "intensity" to c.intensity,
+            "lights" to lights(scene),
+            "selectedLight" to scene.selectedLight,
             "terms" to linkedMapOf(
                 "ambient" to c.ambientOn,
                 "diffuse" to c.diffuseOn,
@@ -52,6 +57,22 @@ object ShotReport {
         if (probe != null) report["probe"] = probe.toMap()
         file.absoluteFile.parentFile?.mkdirs()
         file.writeText(compactNumberArrays(gson.toJson(report)) + "\n")
+    }
+
+    /**
+     * Every light, light 1 first: its world `position`, `hue` (channels 0-1), `intensity` I and `color`, the C = hue × I
+     * the shader got. Light 1's are also the older keys `light`, `lightHue`, `intensity` and `lightColor`.
+     */
+    private fun lights(scene: Scene): List<Map<String, Any>> {
+        val set = scene.lights
+        return (0 until set.count).map { j ->
+            linkedMapOf(
+                "position" to vec(set.position(j)),
+                "hue" to vec(scene.lightHue(j)),
+                "intensity" to scene.lightIntensity(j),
+                "color" to vec(set.color(j))
+            )
+        }
     }
 
     private fun vec(v: Vector3fc) = listOf(v.x(), v.y(), v.z())

@@ -7,6 +7,7 @@ import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
+import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.scene.Mode
@@ -23,6 +24,8 @@ data class ShotRequest(
     val height: Int = HeadlessRenderer.PHONE_HEIGHT,
     /** Every dragged light placed here (world x, y, z) before rendering. */
     val light: Vector3fc? = null,
+    /** Lights 2, 3, 4 added in that order to every mode that takes them (not Nine Cubes), after the controls. */
+    val lights: List<ExtraLight> = emptyList(),
     /** The animation time of the pictures, seconds. */
     val time: Float = 0.2f,
     /** Also each mode's term figures ([termFigures]). */
@@ -48,6 +51,7 @@ data class ShotRequest(
 ) {
     init {
         require(width > 0 && height > 0) { "the picture size must be positive, got ${width}x$height" }
+        require(lights.size < LightingVariant.MAX_LIGHTS) { "at most ${LightingVariant.MAX_LIGHTS - 1} added lights" }
         probe?.let { (x, y) ->
             require(x in 0 until width && y in 0 until height) {
                 "--probe $x,$y is outside the ${width}x$height picture"

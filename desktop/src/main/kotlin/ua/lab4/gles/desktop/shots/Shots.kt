@@ -4,6 +4,7 @@ import java.io.File
 import java.util.Locale
 import ua.lab4.gles.desktop.gl.HeadlessRenderer
 import ua.lab4.gles.desktop.gl.withGlesDriver
+import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 import ua.lab4.gles.engine.scene.PyramidScene
 
@@ -21,6 +22,7 @@ fun renderShots(request: ShotRequest) {
         if (request.changesLighting) {
             for (scene in r.lab.scenes.values) scene.controls = request.controls(scene.defaultControls)
         }
+        addLights(r.lab, request.lights)
         val frames = request.modes.map { Triple(it.fileStem, it, request.time) } +
             if (request.mode != null) {
                 emptyList()
@@ -46,6 +48,28 @@ fun renderShots(request: ShotRequest) {
         if (request.components) writeComponents(r, request)
         if (request.gif) writePyramidTurn(r, request)
     }
+}
+
+/**
+ * Adds [lights] (2, 3, 4 in order) to every mode that takes them ([LightOptions.addsLights]; Nine Cubes keeps its
+ * camera light), each placed and coloured through [LightingLab]'s operations; a value the engine rejects throws.
+ */
+private fun addLights(lab: LightingLab, lights: List<ExtraLight>) {
+    if (lights.isEmpty()) return
+    val shown = lab.mode
+    for (mode in Mode.entries) {
+        lab.select(mode)
+        for ((k, light) in lights.withIndex()) {
+            val j = k + 1
+            if (!lab.addLight()) break
+            val p = light.position
+            lab.placeLight(mode, p.x(), p.y(), p.z(), j)
+            if (light.hue != null || light.intensity != null) {
+                lab.setLightColor(j, light.hue ?: lab.scene.lightHue(j), light.intensity ?: lab.scene.lightIntensity(j))
+            }
+        }
+    }
+    lab.select(shown)
 }
 
 /**

@@ -36,8 +36,15 @@ class ShotsCommand : Cli.Tool {
     @Option(names = ["--size"], paramLabel = "WxH", description = ["the picture size in pixels (default $PHONE_SIZE)"])
     var size: Size = Size(PHONE_WIDTH, PHONE_HEIGHT)
 
-    @Option(names = ["--light"], paramLabel = "x,y,z", description = ["every dragged light placed at this point"])
+    @Option(
+        names = ["--light"],
+        paramLabel = "x,y,z",
+        description = ["light 1 placed here in every mode whose light is dragged (1-3)"]
+    )
     var light: Xyz? = null
+
+    @Mixin
+    var extraLights: LightOptions = LightOptions()
 
     @Option(names = ["--time"], paramLabel = "SECONDS", description = ["the animation time (default 0.2)"])
     var time: Float = 0.2f
@@ -139,6 +146,7 @@ class ShotsCommand : Cli.Tool {
             width = size.width,
             height = size.height,
             light = light?.xyz,
+            lights = extraLights.lights(mode?.let(Mode::ofCliName)),
             time = time,
             components = components,
             gif = gif,

@@ -1,16 +1,26 @@
 package ua.lab4.gles.desktop.preview
 
+import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
+import org.junit.jupiter.api.Assertions.assertFalse
+import org.junit.jupiter.api.Assertions.assertNotEquals
 import org.junit.jupiter.api.Assertions.assertNotNull
 import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.lwjgl.glfw.GLFW.GLFW_KEY_B
+import org.lwjgl.glfw.GLFW.GLFW_KEY_EQUAL
 import org.lwjgl.glfw.GLFW.GLFW_KEY_ESCAPE
+import org.lwjgl.glfw.GLFW.GLFW_KEY_KP_ADD
+import org.lwjgl.glfw.GLFW.GLFW_KEY_KP_SUBTRACT
+import org.lwjgl.glfw.GLFW.GLFW_KEY_L
 import org.lwjgl.glfw.GLFW.GLFW_KEY_M
+import org.lwjgl.glfw.GLFW.GLFW_KEY_MINUS
 import org.lwjgl.glfw.GLFW.GLFW_KEY_N
 import org.lwjgl.glfw.GLFW.GLFW_KEY_O
+import org.lwjgl.glfw.GLFW.GLFW_KEY_Y
 import ua.lab4.gles.engine.lighting.AmbientPlacement
+import ua.lab4.gles.engine.lighting.ColorSwatch
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.scene.LightingLab
@@ -74,6 +84,48 @@ class PreviewKeysTest {
         assertEquals(own.copy(ambientPlacement = c.ambientPlacement, reflection = c.reflection, shading = c.shading), c)
         for (key in listOf(GLFW_KEY_O, GLFW_KEY_B, GLFW_KEY_N)) WorkbenchKeys.apply(lab, key)
         assertEquals(own, lab.scene.controls)
+    }
+
+    @Test
+    fun `+ adds a light and selects it, − removes the last one, light 1 stays, and the title says how many`() {
+        val lab = LightingLab().apply { select(Mode.PYRAMID) }
+        assertFalse(PreviewTitle.of(lab).contains("lights,"), "one light: no count in the title")
+        assertEquals(
+            "light 2 added and selected: drag it, the height drag raises it",
+            WorkbenchKeys.apply(lab, GLFW_KEY_EQUAL)
+        )
+        assertEquals(2 to 1, lab.scene.lightCount to lab.scene.selectedLight)
+        assertTrue(PreviewTitle.of(lab).contains("2 lights, light 2 selected"), PreviewTitle.of(lab))
+        WorkbenchKeys.apply(lab, GLFW_KEY_KP_ADD)
+        WorkbenchKeys.apply(lab, GLFW_KEY_EQUAL)
+        assertEquals("4 lights is the most", WorkbenchKeys.apply(lab, GLFW_KEY_EQUAL))
+        assertEquals(4, lab.scene.lightCount)
+        assertEquals("light 4 removed", WorkbenchKeys.apply(lab, GLFW_KEY_MINUS))
+        WorkbenchKeys.apply(lab, GLFW_KEY_KP_SUBTRACT)
+        WorkbenchKeys.apply(lab, GLFW_KEY_MINUS)
+        assertEquals(1, lab.scene.lightCount)
+        assertEquals("light 1 stays", WorkbenchKeys.apply(lab, GLFW_KEY_MINUS))
+        val cubes = LightingLab().apply { select(Mode.NINE_CUBES) }
+        assertEquals("one light here, the camera's", WorkbenchKeys.apply(cubes, GLFW_KEY_EQUAL))
+        assertEquals(1, cubes.scene.lightCount)
+    }
+
+    @Test
+    fun `with an added light selected L and Y - H change its colour and intensity, not light 1's`() {
+        val lab = LightingLab().apply { select(Mode.DIFFUSE) }
+        val own = lab.scene.controls
+        WorkbenchKeys.apply(lab, GLFW_KEY_EQUAL)
+        val hue = Vector3f(lab.scene.lightHue(1))
+        WorkbenchKeys.apply(lab, GLFW_KEY_L)
+        WorkbenchKeys.apply(lab, GLFW_KEY_Y)
+        WorkbenchKeys.apply(lab, GLFW_KEY_Y)
+        assertEquals(own, lab.scene.controls, "light 1's colour and I are the controls: unchanged")
+        assertNotEquals(hue, lab.scene.lightHue(1))
+        assertEquals(ColorSwatch.entries.first().rgb, lab.scene.lightHue(1), "its hue was no swatch: the first")
+        assertEquals(own.intensity + 0.2f, lab.scene.lightIntensity(1), 1e-6f)
+        WorkbenchKeys.apply(lab, GLFW_KEY_MINUS)
+        WorkbenchKeys.apply(lab, GLFW_KEY_Y)
+        assertEquals(own.intensity + 0.1f, lab.scene.controls.intensity, 1e-6f, "light 1 selected again: its I")
     }
 
     @Test

@@ -15,7 +15,7 @@ import ua.lab4.gles.engine.scene.Mode
 /**
  * The app's report shot (a PNG with the JSON beside it, PhoneScreen.save's shape) under the Diffuse figure, from the
  * fixtures in src/test/resources/report-shots/<case>/diffuse-1.json: a JSON that holds gives the table exactly its
- * state (the moved light, its coefficients, F(D) under the light); one that does not parse, holds garbage or names
+ * state (the moved light, or both of two, its coefficients, F(D) under light 1); one that does not parse, holds garbage or names
  * another mode gives ONE line and the table of what the picture cannot contradict.
  */
 class ShotJsonTableTest {
@@ -44,6 +44,20 @@ class ShotJsonTableTest {
         val expected = listOf("0,25", "0,70", "–", "–", "1,00", "1,00", "(0,50; 1,20; -0,30)")
         assertEquals(listOf(expected + "${"%.2f".format(f).replace('.', ',')} (D = 1,20)"), table.rows)
         assertEquals(texts.attenuationUnderLight, table.head.last())
+    }
+
+    @Test
+    fun `a shot with two lights lists both in the table, light 1 first, and F(D) stays light 1's`() {
+        val (facts, table) = diffuse("two-lights")
+        assertEquals(emptyList<String>(), facts.notes, "the two-light state is what the lab takes")
+        assertTrue(facts.fromApp)
+        val f = 1.0 / (1.0 + 1.0 * 1.2 * 1.2)
+        val lights = "1: (0,50; 1,20; -0,30), 2: (-0,80; 1,00; 0,40)"
+        val expected = listOf("0,25", "0,70", "–", "–", "1,00", "1,00", lights)
+        assertEquals(listOf(expected + "${"%.2f".format(f).replace('.', ',')} (D = 1,20)"), table.rows)
+        val scene = facts.specs.single()!!.lab().scene
+        assertEquals(2, scene.lightCount)
+        assertEquals(1.5f, scene.lightIntensity(1))
     }
 
     private fun assertFallback(case: String, mentions: String) {

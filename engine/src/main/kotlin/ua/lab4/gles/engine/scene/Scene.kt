@@ -65,6 +65,12 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     /** Light [j]'s C = colour × I (j < [lightCount]); light 0's is [lighting]'s. */
     internal open fun lightColor(j: Int): Vector3fc = lighting.lightColor
 
+    /** Light [j]'s hue, channels 0-1 (j < [lightCount]); light 0's is the workbench's [controls]' light colour. */
+    public open fun lightHue(j: Int): Vector3fc = controls.lightColor
+
+    /** Light [j]'s intensity I (j < [lightCount]); light 0's is the workbench's [controls]' intensity. */
+    public open fun lightIntensity(j: Int): Float = controls.intensity
+
     private val lightSet = LightSet()
 
     /** Every light as the shader gets it, refreshed in place on each read (no allocation). */
