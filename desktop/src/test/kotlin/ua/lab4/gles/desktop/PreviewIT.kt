@@ -151,6 +151,13 @@ class PreviewIT {
             val disc = probed[raised.first.toInt(), raised.second.toInt()] and 0xFFFFFF
             assertTrue(ImageDiff.channelError(disc, 0xFFFFFF) <= 2, "the light stayed: ${disc.toString(16)}")
 
+            // + adds light 2: the title counts it, the probe prints a line per light; − takes it away again.
+            run(xdotool, "key", "equal")
+            poll("light 2 in the title") { title().takeIf { it.contains("2 lights, light 2 selected") } }
+            poll("the probe's line for light 2") { log.readLines().firstOrNull { it.trim().startsWith("light 2: θ") } }
+            run(xdotool, "key", "minus")
+            poll("one light again") { title().takeIf { !it.contains("lights,") && it.contains("Diffuse lighting") } }
+
             run(xdotool, "key", "Escape")
             assertTrue(preview.waitFor(10, TimeUnit.SECONDS), "Esc closes the preview")
             assertEquals(0, preview.exitValue())
