@@ -22,7 +22,7 @@ fun renderShots(request: ShotRequest) {
         if (request.changesLighting) {
             for (scene in r.lab.scenes.values) scene.controls = request.controls(scene.defaultControls)
         }
-        addLights(r.lab, request.lights)
+        addLights(r.lab, request.modes, request.lights)
         val frames = request.modes.map { Triple(it.fileStem, it, request.time) } +
             if (request.mode != null) {
                 emptyList()
@@ -51,17 +51,21 @@ fun renderShots(request: ShotRequest) {
 }
 
 /**
- * Adds [lights] (2, 3, 4 in order) to every mode that takes them ([LightOptions.addsLights]; Nine Cubes keeps its
- * camera light), each placed and coloured through [LightingLab]'s operations; a value the engine rejects throws.
+ * Adds [lights] (2, 3, 4 in order) to each of [modes] that takes them ([LightOptions.addsLights]; Nine Cubes keeps
+ * its camera light, said in one line), each placed and coloured through [LightingLab]'s operations; a value the
+ * engine rejects throws.
  */
-private fun addLights(lab: LightingLab, lights: List<ExtraLight>) {
+private fun addLights(lab: LightingLab, modes: List<Mode>, lights: List<ExtraLight>) {
     if (lights.isEmpty()) return
     val shown = lab.mode
-    for (mode in Mode.entries) {
+    for (mode in modes) {
         lab.select(mode)
         for ((k, light) in lights.withIndex()) {
             val j = k + 1
-            if (!lab.addLight()) break
+            if (!lab.addLight()) {
+                if (j == 1) println("${mode.fileStem}: its one light is the camera's (--light2 and on: modes 1-3)")
+                break
+            }
             val p = light.position
             lab.placeLight(mode, p.x(), p.y(), p.z(), j)
             if (light.hue != null || light.intensity != null) {
