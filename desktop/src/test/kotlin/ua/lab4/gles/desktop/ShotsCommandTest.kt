@@ -109,7 +109,8 @@ class ShotsCommandTest {
             arrayOf("--light2", "0,1,0", "--light4", "0,1,0") to "--light4 needs --light3 first",
             arrayOf("--light2-color", "1,0,0") to "--light2-color needs --light2 x,y,z",
             arrayOf("--light2", "0,1,0", "--light3-intensity", "1") to "--light3-intensity needs --light3 x,y,z",
-            arrayOf("--light2", "0,1,0", "--light2-intensity", "5.5") to "--light2-intensity wants a number 0-5",
+            arrayOf("--light2", "0,1,0", "--light2-intensity", "5.5") to "wants a number 0-5, got 5.5",
+            arrayOf("--light2", "0,1,0", "--light2-intensity", "9") to "--light2-intensity wants a number 0-5, got 9",
             arrayOf("--mode", "cubes", "--light2", "0,1,0") to "cubes has one light, the camera's"
         )
         for ((args, message) in cases) {

@@ -59,8 +59,9 @@ class LightOptions {
             }
             require(at == null || k == 0 || given[k - 1].first != null) { "--light$n needs --light${n - 1} first" }
             intensity?.let {
+                val range = "0-" + Coefficient.plain(Coefficient.INTENSITY.max)
                 require(Coefficient.INTENSITY.accepts(it)) {
-                    "--light$n-intensity wants a number 0-${Coefficient.plain(Coefficient.INTENSITY.max)}, got $it"
+                    "--light$n-intensity wants a number $range, got ${Coefficient.plain(it)}"
                 }
             }
             at?.let { ExtraLight(it.xyz, color?.rgb, intensity) }
