@@ -19,14 +19,29 @@ import ua.lab4.gles.engine.lighting.ShadingRate
 class FormulaOmmlOptionsTest {
     private val pyramid = LightingControls.of(Lighting.PYRAMID)
 
-    private fun text(c: LightingControls, lights: Int = 1): String =
-        Regex("<[^>]+>").replace(FormulaOmml.of(LightingFormula.of(c, lights), ReportLanguage.UK), "")
-            .replace("\u2003", " ")
+    /** The equation's text: its runs, each delimiter's characters, "/" between a fraction's parts, "^" before a power. */
+    private fun text(c: LightingControls, lights: Int = 1): String {
+        val omml = FormulaOmml.of(LightingFormula.of(c, lights), ReportLanguage.UK)
+        val out = StringBuilder()
+        val closers = ArrayDeque<String>()
+        for (m in Regex("<([^>]+)>|([^<]+)").findAll(omml)) {
+            val tag = m.groupValues[1]
+            when {
+                m.groupValues[2].isNotEmpty() -> out.append(m.groupValues[2])
+                tag.startsWith("m:begChr") -> out.append(Regex("m:val=\"([^\"]*)\"").find(tag)!!.groupValues[1])
+                tag.startsWith("m:endChr") -> closers.addLast(Regex("m:val=\"([^\"]*)\"").find(tag)!!.groupValues[1])
+                tag == "/m:d" -> out.append(closers.removeLast())
+                tag == "/m:num" -> out.append("/")
+                tag == "m:sup" -> out.append("^")
+            }
+        }
+        return out.toString().replace("\u2003", " ").replace("&amp;", "&")
+    }
 
     @Test
     fun `the mode's own formula is unchanged`() {
         assertEquals(
-            "Cres=F(D)⋅(0,30CaCp+0,40cosθCCp+0,30cos200αC), F(D)=11+0,20D2, C=2,0⋅(1; 1; 1)",
+            "Cres=F(D)⋅(0,30CaCp+0,40cosθCCp+0,30cos^200αC), F(D)=1/1+0,20D^2, C=2,0⋅(1; 1; 1)",
             text(pyramid)
         )
     }
@@ -34,13 +49,13 @@ class FormulaOmmlOptionsTest {
     @Test
     fun `ambient outside F(D) stands before it`() {
         val t = text(pyramid.copy(ambientPlacement = AmbientPlacement.OUTSIDE_F))
-        assertTrue(t.startsWith("Cres=0,30CaCp+F(D)⋅(0,40cosθCCp+0,30cos200αC)"), t)
+        assertTrue(t.startsWith("Cres=0,30CaCp+F(D)⋅(0,40cosθCCp+0,30cos^200αC)"), t)
     }
 
     @Test
     fun `several lights are a sum over j, each light's symbols indexed, ambient once and undimmed`() {
         val t = text(pyramid, lights = 3)
-        assertTrue(t.startsWith("Cres=0,30CaCp+∑jF(Dj)⋅(0,40cosθjCjCp+0,30cos200αjCj)"), t)
+        assertTrue(t.startsWith("Cres=0,30CaCp+∑jF(Dj)⋅(0,40cosθjCjCp+0,30cos^200αjCj)"), t)
         assertTrue(t.contains("C1=2,0⋅(1; 1; 1)"), t)
         assertTrue(t.endsWith("j=1…3"), t)
         assertFalse(text(pyramid).contains("∑"))
@@ -49,7 +64,7 @@ class FormulaOmmlOptionsTest {
     @Test
     fun `Blinn-Phong and per-vertex shading explain themselves`() {
         val t = text(pyramid.copy(reflection = ReflectionModel.BLINN_PHONG, shading = ShadingRate.PER_VERTEX))
-        assertTrue(t.contains("cosα=N⋅H, H=L+V|L+V|"), t)
+        assertTrue(t.contains("cosα=N⋅H, H=L+V/|L+V|"), t)
         assertTrue(t.contains("Cres(P)=w1Cres(P1)+w2Cres(P2)+w3Cres(P3)"), t)
     }
 }

@@ -8,6 +8,7 @@ import ua.lab4.gles.engine.gl.GlConstants
 import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.lighting.ProbeReading
+import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Scene
 
@@ -60,7 +61,12 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         }
         if (origin != null) {
             if (lightPrograms > 1) markers.begin(view, projection, keepClear, probeWindow[0], probeWindow[1], true)
-            drawProbe(markers, origin, scene.camera.eye)
+            drawProbe(
+                markers,
+                origin,
+                scene.camera.eye,
+                scene.lighting.variant.reflection == ReflectionModel.BLINN_PHONG
+            )
         }
     }
 
@@ -101,10 +107,11 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
     }
 
     /**
-     * N and V, and L_j and R_j of every light, as arrows from the probed point, over everything (no depth test, both
-     * sides of each ribbon).
+     * N and V, and L_j and R_j of every light (H_j instead of R_j under [blinn]-Phong: the vector its highlight
+     * takes the cosine with), as arrows from the probed point, over everything (no depth test, both sides of each
+     * ribbon).
      */
-    private fun drawProbe(markers: PointProgram, origin: Vector3fc, eye: Vector3fc) {
+    private fun drawProbe(markers: PointProgram, origin: Vector3fc, eye: Vector3fc, blinn: Boolean) {
         val length = origin.distance(eye) * ARROW_PER_DISTANCE
         gl.glDisable(GlConstants.GL_DEPTH_TEST)
         gl.glDisable(GlConstants.GL_CULL_FACE)
@@ -112,7 +119,11 @@ internal class SceneDrawer(private val gl: Gl, private val lab: LightingLab) {
         markers.drawArrow(origin, first.normal, length, ProbeColors.NORMAL)
         for (j in 0 until probe.count) {
             markers.drawArrow(origin, probe.terms[j].toLight, length, ProbeColors.TO_LIGHT)
-            markers.drawArrow(origin, probe.terms[j].reflected, length, ProbeColors.REFLECTED)
+            if (blinn) {
+                markers.drawArrow(origin, probe.terms[j].halfway, length, ProbeColors.HALFWAY)
+            } else {
+                markers.drawArrow(origin, probe.terms[j].reflected, length, ProbeColors.REFLECTED)
+            }
         }
         markers.drawArrow(origin, first.toEye, length, ProbeColors.TO_EYE)
         gl.glEnable(GlConstants.GL_CULL_FACE)
