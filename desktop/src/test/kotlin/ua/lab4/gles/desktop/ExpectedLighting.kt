@@ -1,6 +1,7 @@
 package ua.lab4.gles.desktop
 
 import org.joml.Vector3f
+import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingVariant
@@ -24,3 +25,21 @@ internal fun expectedLighting(mode: Mode, c: LightingControls, variant: Lighting
         ambientColor = if (mode == Mode.NINE_CUBES) Vector3f(color) else Vector3f(1f)
     )
 }
+
+/**
+ * The full formula (every term, F(D) on) with [c]'s options, [ambient] where the ambient term stands and [lights]
+ * lights: the variant the reference tests draw against, written out here rather than taken from the engine.
+ */
+internal fun fullVariant(
+    c: LightingControls,
+    ambient: AmbientPlacement = c.ambientPlacement,
+    lights: Int = 1
+): LightingVariant = LightingVariant(
+    diffuse = true,
+    specular = true,
+    attenuated = true,
+    reflection = c.reflection,
+    shading = c.shading,
+    ambient = ambient,
+    lights = lights
+)

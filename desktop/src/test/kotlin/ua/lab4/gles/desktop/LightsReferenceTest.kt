@@ -39,15 +39,7 @@ class LightsReferenceTest {
             scene.controls = case.controls
             println("lights $case")
             val c = case.controls
-            val variant = LightingVariant(
-                diffuse = true,
-                specular = true,
-                attenuated = true,
-                reflection = c.reflection,
-                shading = c.shading,
-                ambient = AmbientPlacement.OUTSIDE_F,
-                lights = case.lights.size
-            )
+            val variant = fullVariant(c, AmbientPlacement.OUTSIDE_F, case.lights.size)
             val tag = "lights ${case.mode.name.lowercase()}"
             assertMatchesReference(
                 WorkbenchReferenceTest.renderer,

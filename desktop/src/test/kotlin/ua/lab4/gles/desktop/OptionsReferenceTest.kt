@@ -10,7 +10,6 @@ import org.joml.Vector3f
 import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingControls
-import ua.lab4.gles.engine.lighting.LightingVariant
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.scene.LitByDraggedLight
@@ -40,15 +39,7 @@ class OptionsReferenceTest {
 
     private fun expected(case: Case): Lighting {
         val c = case.controls
-        val variant = LightingVariant(
-            diffuse = true,
-            specular = true,
-            attenuated = true,
-            reflection = c.reflection,
-            shading = c.shading,
-            ambient = c.ambientPlacement
-        )
-        return expectedLighting(case.mode, c, variant)
+        return expectedLighting(case.mode, c, fullVariant(c))
     }
 
     @Provide

@@ -161,14 +161,15 @@ private fun steadyFigures(r: HeadlessRenderer, o: BenchRequest, mode: Mode): Ste
     )
 }
 
-private inline fun timed(block: () -> Unit): Double {
+/** The milliseconds [block] takes to draw, glFinish included. */
+internal inline fun timed(block: () -> Unit): Double {
     val start = System.nanoTime()
     block()
     GLES30.glFinish()
     return (System.nanoTime() - start) / 1e6
 }
 
-private fun median(values: DoubleArray): Double = values.sorted()[values.size / 2]
+internal fun median(values: DoubleArray): Double = values.sorted()[values.size / 2]
 
 private fun printTable(o: BenchRequest, renderer: String, modes: Map<String, Map<String, Any>>) {
     println("# $renderer, ${o.width}x${o.height}, ${o.frames} frames")

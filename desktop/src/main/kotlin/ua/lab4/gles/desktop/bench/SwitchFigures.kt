@@ -41,23 +41,14 @@ private fun figure(o: BenchRequest, mode: Mode, switch: BenchSwitch): SwitchFigu
     return HeadlessRenderer(o.width, o.height, checked = false).use { r ->
         r.draw(mode, 0f)
         check(switch.prepare(r.lab)) { "bench: cannot prepare $switch in $mode" }
-        val before = DoubleArray(o.frames) { f -> timedFrame { r.draw(mode, f / 60f) } }
+        val before = DoubleArray(o.frames) { f -> timed { r.draw(mode, f / 60f) } }
         check(switch.flip(r.lab)) { "bench: $switch changed nothing in $mode" }
-        val first = timedFrame { r.draw(mode, 2f) }
-        val after = DoubleArray(o.frames) { f -> timedFrame { r.draw(mode, 2f + (f + 1) / 60f) } }
+        val first = timed { r.draw(mode, 2f) }
+        val after = DoubleArray(o.frames) { f -> timed { r.draw(mode, 2f + (f + 1) / 60f) } }
         val bytes = FrameAllocation.bytesPerFrame(o.frames) { r.draw(mode, 4f + it / 60f).also { GLES30.glFinish() } }
         SwitchFigure(calls, bytes, median(before), median(after), first)
     }
 }
-
-private inline fun timedFrame(block: () -> Unit): Double {
-    val start = System.nanoTime()
-    block()
-    GLES30.glFinish()
-    return (System.nanoTime() - start) / 1e6
-}
-
-private fun median(values: DoubleArray): Double = values.sorted()[values.size / 2]
 
 /** The switches' table, after the modes' one. */
 internal fun printSwitches(figures: Map<Mode, Map<BenchSwitch, SwitchFigure>>) {
