@@ -57,4 +57,19 @@
     <string name="hint_ambient_forced">Кілька джерел: фонова складова стоїть поза F(D), як у формулі завдання для кількох джерел.</string>
     <string name="hint_blinn">Блінн – Фонг: cosᵖ кута між N і H = normalize(L + V) замість R і V; за того самого p відблиск ширший.</string>
     <string name="hint_per_vertex">Повершинно (Гуро): колір обчислюється у вершинах та інтерполюється; малий відблиск між вершинами зникає.</string>
+    <string name="light_add">Додати світло</string>
+    <string name="light_remove">Прибрати світло %1$d</string>
+    <string name="light_remove_none">Прибрати світло</string>
+    <string name="lights_one">Одне світло</string>
+    <string name="lights_selected">Світло %1$d з %2$d (торкнуте останнім)</string>
+    <string name="lights_camera">Одне світло – у камері, рухається з вами</string>
+    <string name="lights_why_camera">тут єдине світло – у камері</string>
+    <string name="lights_why_full">джерел світла – щонайбільше %1$d</string>
+    <string name="lights_why_first">світло 1 лишається завжди</string>
+    <string name="label_light_n">Світло %1$d</string>
+    <string name="spoken_intensity_n">інтенсивність світла %1$d</string>
+    <string name="height_of_light">світло %1$d: %2$s</string>
+    <string name="probe_reading_head">Зонд (N і V спільні для всіх джерел): фонова %1$s</string>
+    <string name="probe_reading_light">L%1$d, R%1$d: θ %2$s°, α %3$s°, cosθ %4$s, cosᵖα %5$s, D %6$s, F(D) %7$s; дифузна %8$s + дзеркальна %9$s</string>
+    <string name="probe_reading_sum">Сума за джерелами: C = %1$s</string>
 </resources>

@@ -66,4 +66,20 @@
     <string name="hint_ambient_forced">Several lights: the ambient term stands outside F(D), as in the assignment’s formula for several sources.</string>
     <string name="hint_blinn">Blinn-Phong: cosᵖ of the angle between N and H = normalize(L + V) instead of R and V; at the same p the highlight is wider.</string>
     <string name="hint_per_vertex">Per vertex (Gouraud): the colour is computed at the vertices and interpolated; a small highlight between vertices vanishes.</string>
+    <string name="light_add">Add light</string>
+    <string name="light_remove">Remove light %1$d</string>
+    <string name="light_remove_none">Remove light</string>
+    <string name="lights_one">One light</string>
+    <string name="lights_selected">Light %1$d of %2$d (touched last)</string>
+    <string name="lights_camera">One light, the camera’s: it moves with you</string>
+    <string name="lights_why_camera">the one light here is the camera’s</string>
+    <string name="lights_why_full">at most %1$d lights</string>
+    <string name="lights_why_first">light 1 always stays</string>
+    <string name="lights_disabled" translatable="false">%1$s: %2$s</string>
+    <string name="label_light_n">Light %1$d</string>
+    <string name="spoken_intensity_n">intensity of light %1$d</string>
+    <string name="height_of_light">light %1$d: %2$s</string>
+    <string name="probe_reading_head">Probe (N and V the same for every light): ambient %1$s</string>
+    <string name="probe_reading_light">L%1$d, R%1$d: θ %2$s°, α %3$s°, cosθ %4$s, cosᵖα %5$s, D %6$s, F(D) %7$s; diffuse %8$s + specular %9$s</string>
+    <string name="probe_reading_sum">Sum over the lights: C = %1$s</string>
 </resources>

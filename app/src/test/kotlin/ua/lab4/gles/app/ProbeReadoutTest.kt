@@ -11,7 +11,7 @@ import ua.lab4.gles.app.gl.GlesRenderer
 import ua.lab4.gles.app.gl.ProbeReadout
 import ua.lab4.gles.engine.gl.CheckedGl
 import ua.lab4.gles.engine.input.ScreenRay
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
 import ua.lab4.gles.engine.scene.Mode
@@ -44,13 +44,14 @@ class ProbeReadoutTest {
         assertTrue(lab.probeAt(xy[0], xy[1]))
         r.onDrawFrame(null)
         assertEquals(1, asks)
-        val seen = PhongTerms()
+        val seen = ProbeReading()
         Thread.sleep(20) // the Pyramid turns: the next frames have new numbers
         r.onDrawFrame(null)
         r.onDrawFrame(null)
         assertEquals("asked once until the UI reads", 1, asks)
         assertTrue(readout.read(seen))
-        assertEquals("the newest numbers", engine.probeTerms.color, seen.color)
+        assertEquals("the newest numbers", engine.probeTerms.color, seen.first.color)
+        assertEquals(engine.probeReading.color, seen.color)
         Thread.sleep(20)
         r.onDrawFrame(null)
         assertEquals("after a read, a change asks again", 2, asks)

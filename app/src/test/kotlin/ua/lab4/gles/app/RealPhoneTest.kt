@@ -16,7 +16,7 @@ import org.robolectric.annotation.Config
 import ua.lab4.gles.R
 import ua.lab4.gles.app.screens.onGlThread
 import ua.lab4.gles.engine.camera.FlightCamera
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 
 /**
  * What a real phone does to the app: a back swipe delivers DOWN, MOVEs, CANCEL (the gesture is undone); Back closes
@@ -152,7 +152,7 @@ class RealPhoneTest {
             val framed = view.onGlThread { lab.covered }
             val lines = activity.screen.hint.lineCount
             shadowOf(activity).clickMenuItem(R.id.probe) // the hint now says what probing does
-            val terms = PhongTerms().apply { thetaDegrees = 12.0 }
+            val terms = ProbeReading().apply { first.thetaDegrees = 12.0 }
             view.probeReadout.publish(true, terms)
             shadowOf(android.os.Looper.getMainLooper()).idleFor(java.time.Duration.ofMillis(200))
             Phones.settle(activity)

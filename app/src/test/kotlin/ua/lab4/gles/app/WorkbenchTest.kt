@@ -21,7 +21,7 @@ import ua.lab4.gles.app.workbench.SliderScale
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.ColorSwatch
 import ua.lab4.gles.engine.lighting.LightingPreset
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.Mode
 
 /** The workbench panel as a user drives it: one pointer, menu, presets, swatches, the probe, rotation. */
@@ -144,9 +144,10 @@ class WorkbenchTest {
         assertEquals("the light stayed", light, view.onGlThread { Vector3f(lab.scene.light) })
         assertTrue(view.onGlThread { lab.scene.probe.active })
         // What GlesRenderer does after a frame: the probe's numbers go to the hint.
-        val terms = PhongTerms()
-        view.onGlThread { lab.scene.probe.read(lab.scene, terms) }
-        activity.glView!!.probeReadout.publish(true, terms)
+        val reading = ProbeReading()
+        view.onGlThread { lab.scene.probe.read(lab.scene, reading) }
+        val terms = reading.first
+        activity.glView!!.probeReadout.publish(true, reading)
         idle()
         val hint = activity.screen.hint.text.toString()
         assertTrue(

@@ -14,6 +14,9 @@ interface GlEvents {
     /** The vector probe's numbers changed (read them from [LabSurfaceView.probeReadout]); at most ~10 times a second. */
     fun onProbeChanged()
 
+    /** After a change of [mode]'s lights (added, removed, another selected by a press, a colour): what they are now. */
+    fun onLightsChanged(mode: Mode, lights: LightsState)
+
     /** After a height/pitch change in [mode]: the light's height (world units) or the camera's pitch (degrees). */
     fun onHeightChanged(mode: Mode, value: Float)
 }

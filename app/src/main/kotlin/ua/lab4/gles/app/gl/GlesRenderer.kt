@@ -34,7 +34,7 @@ class GlesRenderer(
 
     override fun onDrawFrame(unused: GL10?) {
         engine.drawFrame(clock.elapsedSeconds())
-        probeReadout.publish(engine.probeShown, engine.probeTerms)
+        probeReadout.publish(engine.probeShown, engine.probeReading)
         reportIfChanged()
     }
 

@@ -1,5 +1,6 @@
 package ua.lab4.gles.app.gl
 
+import org.joml.Vector3fc
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.scene.Mode
 
@@ -21,6 +22,18 @@ interface LabCommands {
 
     /** Removes the current mode's probe. */
     fun clearProbe()
+
+    /** Adds a light to the current mode (it becomes the selected one); nothing at its most or in Nine Cubes. */
+    fun addLight()
+
+    /** Removes the current mode's light added last (light 1 stays). */
+    fun removeLight()
+
+    /**
+     * Gives the current mode's light [index] (0 = light 1, whose colour and intensity are the controls') the [hue]
+     * (channels 0-1) and [intensity]; an index the scene no longer has changes nothing.
+     */
+    fun setLightColor(index: Int, hue: Vector3fc, intensity: Float)
 
     /**
      * One sample of a height/pitch gesture from a control outside the scene: [y] in the GL view's pixels (origin

@@ -7,6 +7,7 @@ import android.view.InputDevice
 import android.view.MotionEvent
 import android.view.SurfaceHolder
 import org.joml.Vector3f
+import org.joml.Vector3fc
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.render.LightingRenderer
@@ -40,6 +41,7 @@ class LabSurfaceView(
     private val animatingModes: Set<Mode> = engine.lab.scenes.filterValues { it.animates }.keys.toSet()
 
     private val snapshots = GlSnapshots(engine.lab) { queueEvent(it) }
+    private val reports = LabReports(engine.lab, events) { post(it) }
     private val frameRate = FrameRateWish()
 
     /** How many snapshots the GL thread has taken (one per save or pause, never per touch): for the tests. */
@@ -67,7 +69,7 @@ class LabSurfaceView(
         followMode(mode)
         onGl {
             engine.lab.select(mode)
-            publishHeight()
+            reports.publish()
         }
     }
 
@@ -77,13 +79,33 @@ class LabSurfaceView(
 
     override fun clearProbe() = onGl { engine.lab.clearProbe() }
 
+    override fun addLight() = onGl {
+        engine.lab.addLight()
+        reports.publish()
+    }
+
+    override fun removeLight() = onGl {
+        engine.lab.removeLight()
+        reports.publish()
+    }
+
+    override fun setLightColor(index: Int, hue: Vector3fc, intensity: Float) {
+        val copy = Vector3f(hue) // the caller's vector belongs to the UI thread
+        onGl {
+            val lab = engine.lab
+            // The UI knows what it asked for (telling it back would jerk a slider mid-drag); a light gone since is
+            // told again, so the UI learns what there is.
+            if (index in 0 until lab.scene.lightCount) lab.setLightColor(index, copy, intensity) else reports.publish()
+        }
+    }
+
     override fun adjust(y: Float, down: Boolean, starts: Boolean) {
         // The engine adjusts (height, pitch) for a one-pointer gesture that starts in its edge strip (GestureRouter):
         // the control's samples are given there, at the view's right edge.
         val x = (width - 1).coerceAtLeast(0).toFloat()
         queueEvent {
             val changed = engine.lab.touch(x, y, if (down) 1 else 0, newGesture = starts)
-            if (!down) publishHeight()
+            if (!down) reports.publish()
             if (changed) requestRender()
         }
     }
@@ -98,13 +120,13 @@ class LabSurfaceView(
             lab.touch(x, from, 1, newGesture = true)
             lab.touch(x, to, 1)
             lab.touch(x, to, 0)
-            publishHeight()
+            reports.publish()
         }
     }
 
     override fun cancelGesture() = onGl {
         engine.lab.cancelGesture()
-        publishHeight()
+        reports.publish()
     }
 
     /** The lab's state now, taken on the GL thread; the last paused one when that thread does not answer in time. */
@@ -132,14 +154,6 @@ class LabSurfaceView(
     override fun onPause() {
         snapshots.onPause()
         super.onPause()
-    }
-
-    /** GL thread: tells the UI the height or pitch after a change. */
-    private fun publishHeight() {
-        val lab = engine.lab
-        val value = lab.scene.adjustedValue
-        val mode = lab.mode
-        post { events.onHeightChanged(mode, value) }
     }
 
     /** Runs [change] on the GL thread, then asks for a frame. */
@@ -193,7 +207,7 @@ class LabSurfaceView(
 
     private fun send(sample: TouchSample) = queueEvent {
         val changed = engine.lab.touch(sample.x, sample.y, sample.pointerCount, newGesture = sample.starts)
-        if (sample.pointerCount == 0) publishHeight()
+        if (sample.pointerCount == 0) reports.publish()
         if (changed) requestRender()
     }
 

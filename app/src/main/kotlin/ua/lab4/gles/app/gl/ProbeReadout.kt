@@ -1,11 +1,11 @@
 package ua.lab4.gles.app.gl
 
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 
 /**
  * Hands the vector probe's numbers from the GL thread to the UI thread without allocating per frame, at most once per
  * [intervalNanos] (10 times a second by default): the GL thread [publish]es after each frame into one shared
- * [PhongTerms] (under a lock) and, when they changed and no earlier request is still waiting, asks [onChanged] to
+ * [ProbeReading] (every light's terms and their sum, under a lock) and, when they changed and no earlier request is still waiting, asks [onChanged] to
  * read them after the given delay (milliseconds: what is left of the interval since the last [read]). The UI always
  * reads the newest numbers. [onChanged] is called on the GL thread; it should post to the UI thread with that delay.
  */
@@ -15,19 +15,19 @@ class ProbeReadout(
     private val onChanged: (delayMillis: Long) -> Unit
 ) {
     private val lock = Any()
-    private val shared = PhongTerms()
+    private val shared = ProbeReading()
     private var shown = false
     private var pending = false
     private var lastRead = Long.MIN_VALUE / 2
 
-    /** GL thread: the frame just drawn showed the probe ([shown]) with [terms]; notifies when that differs. */
-    fun publish(shown: Boolean, terms: PhongTerms) {
+    /** GL thread: the frame just drawn showed the probe ([shown]) with [reading]; notifies when that differs. */
+    fun publish(shown: Boolean, reading: ProbeReading) {
         var delayNanos = -1L
         synchronized(lock) {
-            val changed = shown != this.shown || (shown && !sameNumbers(terms))
+            val changed = shown != this.shown || (shown && !reading.sameAs(shared))
             if (changed) {
                 this.shown = shown
-                if (shown) shared.set(terms)
+                if (shown) shared.set(reading)
             }
             if (changed && !pending) {
                 pending = true
@@ -38,15 +38,12 @@ class ProbeReadout(
     }
 
     /** UI thread: copies the newest numbers into [into]; returns whether a probe is shown. */
-    fun read(into: PhongTerms): Boolean = synchronized(lock) {
+    fun read(into: ProbeReading): Boolean = synchronized(lock) {
         pending = false
         lastRead = nanoTime()
         if (shown) into.set(shared)
         shown
     }
-
-    private fun sameNumbers(t: PhongTerms) =
-        t.color == shared.color && t.point == shared.point && t.toLight == shared.toLight && t.toEye == shared.toEye
 
     private companion object {
         const val NANOS_PER_MILLI = 1_000_000L

@@ -25,6 +25,11 @@ class HintPresenter(
         gestures = ModeUi.entries.associate { it.mode to context.getString(it.hint) },
         probing = context.getString(R.string.hint_probing),
         probeReading = context.getString(R.string.probe_reading),
+        probeLights = ProbeWords(
+            head = context.getString(R.string.probe_reading_head),
+            light = context.getString(R.string.probe_reading_light),
+            sum = context.getString(R.string.probe_reading_sum)
+        ),
         shadersFailed = context.getString(R.string.render_failed_shaders),
         glCallFailed = context.getString(R.string.render_failed_gl),
         oddSurface = context.getString(R.string.no_surface_format),
@@ -62,9 +67,10 @@ class HintPresenter(
                 bench.currentControls,
                 bench.probing,
                 bench.probeShown,
-                bench.probeTerms,
+                bench.probe,
                 stage.landscape,
-                stage.panelOpen
+                stage.panelOpen,
+                bench.currentLights.count
             ),
             words
         )
@@ -75,10 +81,17 @@ class HintPresenter(
         heightControl.label = context.getString(adjustUi(mode).label)
     }
 
-    /** After a change in [mode]: the light's height (world units) or the camera's pitch (degrees), for TalkBack. */
+    /**
+     * After a change in [mode]: the selected light's height (world units) or the camera's pitch (degrees), for
+     * TalkBack; with several lights it names the light ("light 2: height 0.93").
+     */
     fun showHeight(mode: Mode, value: Float) {
         if (mode != workbench.mode) return
-        heightControl.showValue(adjustUi(mode).spoken(context, value))
+        val spoken = adjustUi(mode).spoken(context, value)
+        val lights = workbench.currentLights
+        heightControl.showValue(
+            if (lights.count > 1) context.getString(R.string.height_of_light, lights.selected + 1, spoken) else spoken
+        )
     }
 
     private fun adjustUi(mode: Mode) = AdjustUi.of(workbench.adjustTargets.getValue(mode))

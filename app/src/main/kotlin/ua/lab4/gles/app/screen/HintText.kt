@@ -4,7 +4,7 @@ import java.util.Locale
 import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.FormulaText
 import ua.lab4.gles.engine.lighting.LightingControls
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.lighting.ProbeText
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
@@ -21,7 +21,7 @@ data class HintState(
     val controls: LightingControls,
     val probing: Boolean,
     val probeShown: Boolean,
-    val probe: PhongTerms?,
+    val probe: ProbeReading?,
     /** The stage is wider than high. */
     val landscape: Boolean,
     val panelOpen: Boolean,
@@ -31,18 +31,25 @@ data class HintState(
 
 /**
  * The hint's words in the user's language, as format strings (`%1$s`...): each mode's gestures, what probing does,
- * the probe's reading (10 numbers), the two failures (1 detail), the odd surface (1 format) and what each model switch
- * does when it is not the assignment's choice ([ModelWords]).
+ * the probe's reading with one light (10 numbers) and with several ([ProbeWords]), the two failures (1 detail), the
+ * odd surface (1 format) and what each model switch does when it is not the assignment's choice ([ModelWords]).
  */
 data class HintWords(
     val gestures: Map<Mode, String>,
     val probing: String,
     val probeReading: String,
+    val probeLights: ProbeWords,
     val shadersFailed: String,
     val glCallFailed: String,
     val oddSurface: String,
     val model: ModelWords
 )
+
+/**
+ * The probe's reading with several lights: a [head] with what N and V share (the ambient term: 1 number), a line
+ * per light ([light]: its number j, then θ, α, cosθ, cosᵖα, D, F(D), diffuse and specular) and their [sum] (1).
+ */
+data class ProbeWords(val head: String, val light: String, val sum: String)
 
 /**
  * What the workbench's model switches do, said in the hint while the panel is open and the switch is not the
@@ -65,13 +72,13 @@ object HintText {
             return template.format(Locale.ROOT, f.detail)
         }
         val oneLine = state.landscape && !state.panelOpen
-        val formula = FormulaText.of(state.controls).let { if (oneLine) it.replace("\n", "; ") else it }
+        val formula = FormulaText.of(state.controls, state.lights).let { if (oneLine) it.replace("\n", "; ") else it }
         val lines = buildList {
             add(formula)
             if (state.panelOpen) addAll(modelLines(state, words.model))
             val probe = state.probe
             when {
-                state.probeShown && probe != null -> add(probeText(words.probeReading, probe))
+                state.probeShown && probe != null -> addAll(probeText(words, probe))
                 state.probing -> add(words.probing)
                 else -> add(words.gestures.getValue(state.mode))
             }
@@ -91,6 +98,25 @@ object HintText {
         if (c.shading == ShadingRate.PER_VERTEX) add(words.perVertex)
     }
 
-    private fun probeText(template: String, t: PhongTerms): String =
-        template.format(Locale.ROOT, *ProbeText.fields(t).toTypedArray())
+    /** One light: the reading's one template. Several: N and V once (the head), L_j and R_j's terms, the sum. */
+    private fun probeText(words: HintWords, r: ProbeReading): List<String> {
+        if (r.count == 1) return listOf(fill(words.probeReading, ProbeText.fields(r.first)))
+        val w = words.probeLights
+        val fields = List(r.count) { ProbeText.fields(r.terms[it]) }
+        return buildList {
+            add(fill(w.head, listOf(fields[0][AMBIENT])))
+            for ((j, f) in fields.withIndex()) {
+                add(w.light.format(Locale.ROOT, j + 1, *f.subList(0, AMBIENT).toTypedArray(), f[DIFFUSE], f[SPECULAR]))
+            }
+            add(fill(w.sum, listOf(ProbeText.rgb(r.color))))
+        }
+    }
+
+    private fun fill(template: String, fields: List<String>): String =
+        template.format(Locale.ROOT, *fields.toTypedArray())
+
+    /** Where [ProbeText.fields] has the ambient, diffuse and specular terms (θ…F(D) come before). */
+    private const val AMBIENT = 6
+    private const val DIFFUSE = 7
+    private const val SPECULAR = 8
 }

@@ -6,6 +6,7 @@ import ua.lab4.gles.app.gl.ConfigSizes
 import ua.lab4.gles.app.gl.GlEvents
 import ua.lab4.gles.app.gl.GlStartup
 import ua.lab4.gles.app.gl.LabSurfaceView
+import ua.lab4.gles.app.gl.LightsState
 import ua.lab4.gles.app.workbench.WorkbenchController
 import ua.lab4.gles.engine.render.RenderFailure
 import ua.lab4.gles.engine.scene.AnimationClock
@@ -80,6 +81,8 @@ class StageController(
     }
 
     override fun onProbeChanged() = workbench.onProbeChanged()
+
+    override fun onLightsChanged(mode: Mode, lights: LightsState) = workbench.onLightsChanged(mode, lights)
 
     override fun onHeightChanged(mode: Mode, value: Float) = hints.showHeight(mode, value)
 }

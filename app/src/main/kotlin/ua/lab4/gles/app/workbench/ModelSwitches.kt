@@ -43,12 +43,16 @@ class ModelSwitches(context: Context, private val edit: ((LightingControls) -> L
         edit { it.copy(shading = rate) }
     }
 
-    /** Shows [c]'s options; [lights] > 1 puts the ambient term outside F(D) whatever the switch says. */
+    /**
+     * Shows [c]'s options. [lights] > 1 puts the ambient term outside F(D) whatever the controls say: the switch then
+     * says so, checked and disabled ("Ambient outside F(D): several lights"); the controls keep the user's choice
+     * for when one light is left.
+     */
     fun show(c: LightingControls, lights: Int) {
         val forced = lights > 1
         ambientInside.isEnabled = !forced
         ambientInside.setText(if (forced) R.string.model_ambient_forced else R.string.model_ambient_inside)
-        ambientInside.isChecked = !forced && c.ambientPlacement == AmbientPlacement.INSIDE_F
+        ambientInside.isChecked = forced || c.ambientPlacement == AmbientPlacement.INSIDE_F
         reflection.check(if (c.reflection == ReflectionModel.BLINN_PHONG) blinnPhong.id else phong.id)
         shading.check(if (c.shading == ShadingRate.PER_VERTEX) perVertex.id else perFragment.id)
     }

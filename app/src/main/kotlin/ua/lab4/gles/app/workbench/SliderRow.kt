@@ -26,10 +26,21 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
         importantForAccessibility = IMPORTANT_FOR_ACCESSIBILITY_NO // TalkBack hears it through the bar
     }
 
+    /** The value shown. */
+    private var shown = 0f
+
+    /** What TalkBack calls the bar: the scale's name ("intensity") unless renamed ("intensity of light 2"). */
+    var spokenName: String = context.getString(scale.spokenName)
+        set(value) {
+            field = value
+            bar.contentDescription = value
+            showLabel(shown)
+        }
+
     /** The bar (public for tests and accessibility). */
     val bar = SeekBar(context).apply {
         max = SliderScale.STEPS
-        contentDescription = context.getString(scale.spokenName)
+        contentDescription = spokenName
         minimumHeight = PanelStyle.px(context, PanelStyle.ROW_DP)
         setOnSeekBarChangeListener(object : SeekBar.OnSeekBarChangeListener {
             override fun onProgressChanged(seekBar: SeekBar, progress: Int, fromUser: Boolean) {
@@ -59,6 +70,7 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
     }
 
     private fun showLabel(value: Float) {
+        shown = value
         val digits = when {
             scale.logarithmic && value >= 10f -> "%.0f"
             scale == SliderScale.INTENSITY -> "%.2f"
@@ -70,7 +82,7 @@ class SliderRow(context: Context, val scale: SliderScale, private val onValue: (
         if (Build.VERSION.SDK_INT >= Build.VERSION_CODES.R) {
             bar.stateDescription = number
         } else {
-            bar.contentDescription = "${context.getString(scale.spokenName)} $number"
+            bar.contentDescription = "$spokenName $number"
         }
     }
 }

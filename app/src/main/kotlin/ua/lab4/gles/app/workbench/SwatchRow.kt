@@ -16,8 +16,8 @@ import ua.lab4.gles.engine.lighting.ColorSwatch
 /**
  * A label and one round button per [ColorSwatch] (plus, with [ownLabel], a first "own colours" choice = null, named
  * in its circle); the chosen one is ringed and selected. Each is a 48 dp Button that TalkBack names with the row
- * ("Light: white", "Surface: white"). [onPick] gets the swatch's colour (or null) when the user taps one.
- * UI thread only.
+ * ("Light: white", "Surface: white"; [relabel] renames it: "Light 2: white"). [onPick] gets the swatch's colour (or
+ * null) when the user taps one. UI thread only.
  */
 @SuppressLint("ViewConstructor")
 class SwatchRow(
@@ -30,25 +30,28 @@ class SwatchRow(
     /** The buttons with the colour each stands for (null = the objects' own colours). */
     val buttons: List<Pair<View, Vector3fc?>>
 
+    /** The row's label ("Light", "Light 2", "Surface"). */
+    private val title = TextView(context).apply {
+        setTextColor(PanelStyle.TEXT)
+        setTextSize(TypedValue.COMPLEX_UNIT_SP, PanelStyle.TEXT_SP)
+        minWidth = PanelStyle.px(context, PanelStyle.LABEL_DP)
+    }
+
+    /** Each button's colour name, for its spoken description. */
+    private val names: List<String>
+
     init {
         orientation = HORIZONTAL
         gravity = Gravity.CENTER_VERTICAL
-        addView(
-            TextView(context).apply {
-                text = label
-                setTextColor(PanelStyle.TEXT)
-                setTextSize(TypedValue.COMPLEX_UNIT_SP, PanelStyle.TEXT_SP)
-                minWidth = PanelStyle.px(context, PanelStyle.LABEL_DP)
-            }
-        )
+        addView(title)
         val choices = buildList {
             if (ownLabel != null) add(ownLabel to null)
             ColorSwatch.entries.forEach { add(swatchNames.getValue(it) to it.rgb) }
         }
+        names = choices.map { it.first }
         buttons = choices.map { (name, rgb) ->
             val size = PanelStyle.px(context, PanelStyle.SWATCH_DP)
             val button = Button(context).apply {
-                contentDescription = context.getString(R.string.swatch_description, label, name)
                 minWidth = 0
                 minHeight = 0
                 minimumWidth = 0
@@ -74,7 +77,16 @@ class SwatchRow(
             )
             button to rgb
         }
+        relabel(label)
         show(null)
+    }
+
+    /** Names the row [label] ("Light 2"): its title and each button's description ("Light 2: white"). */
+    fun relabel(label: String) {
+        title.text = label
+        for ((k, pair) in buttons.withIndex()) {
+            pair.first.contentDescription = context.getString(R.string.swatch_description, label, names[k])
+        }
     }
 
     /** Rings the button of [rgb] (none when it is no swatch). */
@@ -83,16 +95,11 @@ class SwatchRow(
         for ((button, color) in buttons) {
             button.background = GradientDrawable().apply {
                 shape = GradientDrawable.OVAL
-                setColor(color?.let(::argb) ?: OWN_FILL)
+                setColor(color?.let(PanelStyle::argb) ?: OWN_FILL)
                 if (color == rgb) setStroke(ring, RING) else setStroke(ring / 2, EDGE)
             }
             button.isSelected = color == rgb
         }
-    }
-
-    private fun argb(c: Vector3fc): Int {
-        fun b(x: Float) = (x.coerceIn(0f, 1f) * 255f + 0.5f).toInt()
-        return (0xFF shl 24) or (b(c.x()) shl 16) or (b(c.y()) shl 8) or b(c.z())
     }
 
     private companion object {

@@ -2,21 +2,23 @@ package ua.lab4.gles.app.workbench
 
 import android.content.Context
 import java.util.EnumMap
+import org.joml.Vector3fc
 import ua.lab4.gles.app.gl.LabCommands
+import ua.lab4.gles.app.gl.LightsState
 import ua.lab4.gles.app.gl.ProbeReadout
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.scene.AdjustTarget
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /**
- * The UI side of the lab: the ONLY UI copy of the mode shown, the probe switch and each mode's [LightingControls]
- * (read from the restored [lab] before the GL thread first uses it), the [panel] that shows them, and the probe's
- * numbers ([probeTerms], read from [readout] when [onProbeChanged] is called). Every change goes to the engine
- * through [commands] (the GL view, which carries it to the GL thread); [onChanged] then tells the screen to redraw
- * the hint. UI thread only.
+ * The UI side of the lab: the ONLY UI copy of the mode shown, the probe switch, each mode's [LightingControls] and
+ * [LightsState] (read from the restored [lab] before the GL thread first uses it; the lights then follow the GL
+ * view's reports, [onLightsChanged]), the [panel] that shows them, and the probe's numbers ([probe], read from
+ * [readout] when [onProbeChanged] is called). Every change goes to the engine through [commands] (the GL view, which
+ * carries it to the GL thread); [onChanged] then tells the screen to redraw the hint. UI thread only.
  */
 class WorkbenchController(
     context: Context,
@@ -29,6 +31,9 @@ class WorkbenchController(
         for ((mode, scene) in lab.scenes) put(mode, scene.controls)
     }
     private val defaults = lab.scenes.mapValues { it.value.defaultControls }
+    private val lights = EnumMap<Mode, LightsState>(Mode::class.java).apply {
+        for ((mode, scene) in lab.scenes) put(mode, LightsState.of(scene))
+    }
 
     /** What each mode's height control changes (the scene says: [AdjustTarget]), read once like the controls. */
     val adjustTargets: Map<Mode, AdjustTarget> = lab.scenes.mapValues { it.value.adjusts }
@@ -44,8 +49,11 @@ class WorkbenchController(
     /** The current mode's controls. */
     val currentControls: LightingControls get() = controls.getValue(mode)
 
-    /** The probe's numbers as last read; valid while [probeShown]. */
-    val probeTerms = PhongTerms()
+    /** The current mode's lights, as the GL view last reported them (and the colours asked of it since). */
+    val currentLights: LightsState get() = lights.getValue(mode)
+
+    /** The probe's numbers as last read, every light's; valid while [probeShown]. */
+    val probe = ProbeReading()
 
     /** Whether the last frame showed a probe. */
     var probeShown = false
@@ -54,20 +62,20 @@ class WorkbenchController(
     val panel = WorkbenchPanel(context, this)
 
     init {
-        panel.show(currentControls, probing)
+        panel.show(currentControls, probing, currentLights)
     }
 
     /** Switches to [newMode]: the engine shows it, the panel shows its controls. */
     fun showMode(newMode: Mode) {
         mode = newMode
         commands.showMode(newMode)
-        panel.show(currentControls, probing)
+        panel.show(currentControls, probing, currentLights)
         onChanged()
     }
 
     /** The GL view says the probe's numbers changed: read them. */
     fun onProbeChanged() {
-        probeShown = readout.read(probeTerms)
+        probeShown = readout.read(probe)
         onChanged()
     }
 
@@ -79,16 +87,34 @@ class WorkbenchController(
 
     override fun onPreset(preset: LightingPreset) {
         val next = preset.applyTo(currentControls, defaults.getValue(mode))
-        panel.show(next, probing)
+        panel.show(next, probing, currentLights)
         onControls(next)
     }
 
     override fun onProbing(on: Boolean) {
         probing = on
-        panel.show(currentControls, on)
+        panel.show(currentControls, on, currentLights)
         commands.setProbing(on)
         onChanged()
     }
 
     override fun onClearProbe() = commands.clearProbe()
+
+    override fun onAddLight() = commands.addLight()
+
+    override fun onRemoveLight() = commands.removeLight()
+
+    override fun onLightColor(index: Int, hue: Vector3fc, intensity: Float) {
+        lights[mode] = currentLights.withLight(index, hue, intensity)
+        commands.setLightColor(index, hue, intensity)
+    }
+
+    /** The GL view says [mode]'s lights are now [state] (one added or removed, another selected by a press). */
+    fun onLightsChanged(mode: Mode, state: LightsState) {
+        if (lights[mode] == state) return
+        lights[mode] = state
+        if (mode != this.mode) return
+        panel.show(currentControls, probing, state)
+        onChanged()
+    }
 }

@@ -11,17 +11,21 @@ import android.widget.LinearLayout
 import android.widget.ScrollView
 import android.widget.Switch
 import android.widget.TextView
+import org.joml.Vector3fc
 import ua.lab4.gles.R
-import ua.lab4.gles.engine.lighting.ColorSwatch
+import ua.lab4.gles.app.gl.LightsState
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
 
 /**
  * The lighting workbench (platform widgets only): the probe switch, Clear probe and Reset, the arrows' legend; the
- * presets; sliders for Ka, Kd, Ks, p (logarithmic), kq and I; a switch per term and for F(D); the model's switches
- * ([ModelSwitches]: ambient inside F(D), Phong | Blinn-Phong, per fragment | per vertex); light and surface colour
- * swatches. It shows one mode's [LightingControls] ([show]) and reports what the user changes to [listener]; it never
- * changes the engine itself. Scrolls when the screen is short. UI thread only.
+ * presets; the point lights ([LightsRow]: how many, the selected one, add and remove); sliders for Ka, Kd, Ks, p
+ * (logarithmic), kq and I; a switch per term and for F(D); the model's switches ([ModelSwitches]: ambient inside
+ * F(D), Phong | Blinn-Phong, per fragment | per vertex); light and surface colour swatches. It shows one mode's
+ * [LightingControls] and [LightsState] ([show]) and reports what the user changes to [listener]; it never changes
+ * the engine itself. The intensity slider and the light swatches act on the selected light: light 1's values are
+ * the controls' (so presets and Reset act on them), another light's go to [Listener.onLightColor]. Scrolls when the
+ * screen is short. UI thread only.
  */
 @SuppressLint("ViewConstructor")
 class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollView(context) {
@@ -34,9 +38,17 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         fun onProbing(on: Boolean)
 
         fun onClearProbe()
+
+        fun onAddLight()
+
+        fun onRemoveLight()
+
+        /** Light [index] (>= 1: light 1's are the controls) gets [hue] (channels 0-1) and [intensity]. */
+        fun onLightColor(index: Int, hue: Vector3fc, intensity: Float)
     }
 
     private var current: LightingControls? = null
+    private var lights: LightsState? = null
     private var showing = false
 
     val probeSwitch = Switch(context).apply {
@@ -51,12 +63,17 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
 
     /** One button per preset, in [LightingPreset] order. */
     val presetButtons: Map<LightingPreset, Button> = LightingPreset.entries.associateWith { preset ->
-        button(presetLabel(preset)) { listener.onPreset(preset) }
+        button(PanelWords.presetLabel(preset)) { listener.onPreset(preset) }
     }
 
-    /** The six sliders. */
+    /** How many lights, which one is selected; add and remove. */
+    val lightsRow = LightsRow(context, listener::onAddLight, listener::onRemoveLight)
+
+    /** The six sliders (intensity: the selected light's). */
     val sliders: Map<SliderScale, SliderRow> = SliderScale.entries.associateWith { scale ->
-        SliderRow(context, scale) { v -> change { scale.coefficient.set(it, v) } }
+        SliderRow(context, scale) { v ->
+            if (scale == SliderScale.INTENSITY) lightColor(null, v) else change { scale.coefficient.set(it, v) }
+        }
     }
 
     /** The four switches: ambient, diffuse, specular, F(D). */
@@ -68,16 +85,9 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
     /** Ambient inside or outside F(D), Phong or Blinn-Phong, per fragment or per vertex. */
     val model = ModelSwitches(context) { edit -> change(edit) }
 
-    private val swatchNames = mapOf(
-        ColorSwatch.WHITE to context.getString(R.string.swatch_white),
-        ColorSwatch.CYAN to context.getString(R.string.swatch_cyan),
-        ColorSwatch.YELLOW to context.getString(R.string.swatch_yellow),
-        ColorSwatch.RED to context.getString(R.string.swatch_red),
-        ColorSwatch.GREEN to context.getString(R.string.swatch_green),
-        ColorSwatch.BLUE to context.getString(R.string.swatch_blue)
-    )
+    private val swatchNames = PanelWords.swatchNames(context)
     val lightColors = SwatchRow(context, context.getString(R.string.label_light_color), null, swatchNames) { rgb ->
-        if (rgb != null) change { it.copy(lightColor = rgb) }
+        if (rgb != null) lightColor(rgb, null)
     }
     val surfaceColors = SwatchRow(
         context,
@@ -102,6 +112,8 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
                 }
             )
             addView(row(*presetButtons.values.toTypedArray()))
+            addView(lightsRow.line)
+            addView(row(lightsRow.add, lightsRow.remove))
             sliders.values.forEach { addView(it) }
             addView(row(ambient, diffuse, specular, attenuation))
             addView(row(model.ambientInside))
@@ -113,25 +125,51 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         addView(column)
     }
 
-    /** Shows [controls] and the probe switch without reporting anything back. */
-    fun show(controls: LightingControls, probing: Boolean) {
+    /** Shows [controls], the [lights] and the probe switch without reporting anything back. */
+    fun show(controls: LightingControls, probing: Boolean, lights: LightsState) {
         showing = true
         current = controls
+        this.lights = lights
         for ((scale, row) in sliders) row.show(scale.coefficient.of(controls))
         showSwitchesAndColors(controls)
         probeSwitch.isChecked = probing
         showing = false
     }
 
-    /** The term switches and the swatches for [c]; call with [showing] set, so nothing is reported back. */
+    /**
+     * The term switches, the lights and the swatches for [c]; the intensity slider and the light swatches show the
+     * selected light's. Call with [showing] set, so nothing is reported back.
+     */
     private fun showSwitchesAndColors(c: LightingControls) {
+        val l = checkNotNull(lights) { "the workbench panel was not shown its lights" }
         ambient.isChecked = c.ambientOn
         diffuse.isChecked = c.diffuseOn
         specular.isChecked = c.specularOn
         attenuation.isChecked = c.attenuationOn
-        model.show(c, lights = 1)
-        lightColors.show(c.lightColor)
+        model.show(c, l.count)
+        lightsRow.show(l, c, lightColors, sliders.getValue(SliderScale.INTENSITY))
         surfaceColors.show(c.surfaceColor)
+    }
+
+    /**
+     * The selected light gets [hue] or [intensity] (the other stays): light 1's go into the controls, another
+     * light's to [Listener.onLightColor] (and the panel shows them at once).
+     */
+    private fun lightColor(hue: Vector3fc?, intensity: Float?) {
+        if (showing) return
+        val l = checkNotNull(lights) { "the workbench panel reported a light before show() gave it lights" }
+        val j = l.selected
+        if (j ==
+            0
+        ) {
+            return change { c -> c.copy(lightColor = hue ?: c.lightColor, intensity = intensity ?: c.intensity) }
+        }
+        val next = l.withLight(j, hue ?: l.hue(j), intensity ?: l.intensity(j))
+        lights = next
+        showing = true
+        showSwitchesAndColors(checkNotNull(current))
+        showing = false
+        listener.onLightColor(j, next.hue(j), next.intensity(j))
     }
 
     /**
@@ -157,12 +195,7 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         setOnCheckedChangeListener { _, on -> change { edit(it, on) } }
     }
 
-    private fun button(text: Int, onClick: () -> Unit) = Button(context).apply {
-        setText(text)
-        isAllCaps = false
-        minHeight = PanelStyle.px(context, PanelStyle.ROW_DP)
-        setOnClickListener { onClick() }
-    }
+    private fun button(text: Int, onClick: () -> Unit) = PanelStyle.button(context, text, onClick)
 
     /** A horizontally scrolling row, so long (Ukrainian, large font) labels never squeeze or clip. */
     private fun row(vararg views: View) = scrolling(
@@ -175,15 +208,5 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
     private fun scrolling(content: View) = HorizontalScrollView(context).apply {
         isHorizontalScrollBarEnabled = false
         addView(content)
-    }
-
-    private companion object {
-        fun presetLabel(p: LightingPreset): Int = when (p) {
-            LightingPreset.DIFFUSE_ONLY -> R.string.preset_diffuse_only
-            LightingPreset.DIFFUSE_AMBIENT -> R.string.preset_diffuse_ambient
-            LightingPreset.ALL_THREE -> R.string.preset_all_three
-            LightingPreset.MODE_DEFAULT -> R.string.preset_mode
-            LightingPreset.CYAN_ON_YELLOW -> R.string.preset_cyan_on_yellow
-        }
     }
 }

@@ -161,7 +161,7 @@ class PhoneScreen(
 
     private fun publishProbe(gl: LabSurfaceView) {
         val lab = gl.engine.lab
-        val terms = ua.lab4.gles.engine.lighting.PhongTerms()
+        val terms = ua.lab4.gles.engine.lighting.ProbeReading()
         val shown = gl.onGlThread {
             lab.update(PYRAMID_TIME)
             lab.scene.probe.read(lab.scene, terms)

@@ -3,7 +3,7 @@ package ua.lab4.gles.app.gl
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 
 /**
  * The probe's readout reaches the UI at most about 10 times a second, however fast the frames come (a 120 Hz
@@ -18,8 +18,8 @@ class ProbeReadoutRateTest {
     fun `a second of 120 fps changes is read at most 11 times`() {
         lateinit var readout: ProbeReadout
         readout = ProbeReadout(nanoTime = { now }) { delay -> scheduled += now + delay * 1_000_000L }
-        val terms = PhongTerms()
-        val seen = PhongTerms()
+        val terms = ProbeReading()
+        val seen = ProbeReading()
         var reads = 0
         val frame = 1_000_000_000L / 120
         for (i in 0 until 120) {
@@ -43,7 +43,7 @@ class ProbeReadoutRateTest {
         var delay = -1L
         val readout = ProbeReadout(nanoTime = { now }) { delay = it }
         now = 5_000_000_000L
-        readout.publish(true, PhongTerms())
+        readout.publish(true, ProbeReading())
         assertEquals(0L, delay)
     }
 }

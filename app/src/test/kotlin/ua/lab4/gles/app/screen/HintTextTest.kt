@@ -6,7 +6,7 @@ import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.LightingControls
-import ua.lab4.gles.engine.lighting.PhongTerms
+import ua.lab4.gles.engine.lighting.ProbeReading
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
 import ua.lab4.gles.engine.render.RenderFailure
@@ -19,6 +19,11 @@ class HintTextTest {
         gestures = Mode.entries.associateWith { "gestures of $it" },
         probing = "probing on",
         probeReading = "theta %1\$s alpha %2\$s cos %3\$s cosp %4\$s D %5\$s F %6\$s | %7\$s + %8\$s + %9\$s = %10\$s",
+        probeLights = ProbeWords(
+            "N, V once; ambient %1\$s",
+            "L%1\$d R%1\$d: theta %2\$s alpha %3\$s cos %4\$s cosp %5\$s D %6\$s F %7\$s | %8\$s + %9\$s",
+            "sum %1\$s"
+        ),
         shadersFailed = "shaders failed: %1\$s",
         glCallFailed = "GL failed: %1\$s",
         oddSurface = "odd surface %1\$s",
@@ -31,7 +36,7 @@ class HintTextTest {
         failure: RenderFailure? = null,
         odd: String? = null,
         probing: Boolean = false,
-        probe: PhongTerms? = null,
+        probe: ProbeReading? = null,
         landscape: Boolean = false,
         panelOpen: Boolean = false
     ) = HintState(mode, failure, odd, diffuse, probing, probe != null, probe, landscape, panelOpen)
@@ -79,13 +84,40 @@ class HintTextTest {
     @Test
     fun `probing says so until a probe shows its numbers`() {
         assertEquals("probing on", HintText.of(state(probing = true), words).lines().last())
-        val terms = PhongTerms().apply {
-            thetaDegrees = 30.0
-            color.set(Vector3d(0.5, 0.25, 1.0))
+        val terms = ProbeReading().apply {
+            first.thetaDegrees = 30.0
+            first.color.set(Vector3d(0.5, 0.25, 1.0))
         }
         val text = HintText.of(state(probing = true, probe = terms), words)
         assertTrue(text.lines().last().startsWith("theta 30.0 alpha "), text)
         assertTrue(text.endsWith("= (0.50, 0.25, 1.00)"), text)
+    }
+
+    @Test
+    fun `with two lights the formula sums over them and the probe shows N and V once, then each light's terms`() {
+        val reading = ProbeReading().apply {
+            count = 2
+            terms[0].thetaDegrees = 30.0
+            terms[0].ambient.set(0.1, 0.1, 0.1)
+            terms[0].diffuse.set(0.2, 0.0, 0.0)
+            terms[1].thetaDegrees = 60.0
+            terms[1].diffuse.set(0.0, 0.3, 0.0)
+            color.set(0.3, 0.4, 0.1)
+        }
+        val two = state(probing = true, probe = reading).copy(lights = 2)
+        val lines = HintText.of(two, words).lines()
+        assertTrue(lines[0].startsWith("Cres = 0.30·Ca·Cp + Σ F(Dj)·(0.70·cosθj·Cj·Cp)"), "$lines")
+        assertTrue(lines[1].contains("j = 1…2"), "$lines")
+        assertEquals("N, V once; ambient (0.10, 0.10, 0.10)", lines[2])
+        assertTrue(
+            lines[3].startsWith("L1 R1: theta 30.0 ") && lines[3].endsWith("| (0.20, 0.00, 0.00) + (0.00, 0.00, 0.00)"),
+            "$lines"
+        )
+        assertTrue(lines[4].startsWith("L2 R2: theta 60.0 ") && lines[4].contains("| (0.00, 0.30, 0.00) +"), "$lines")
+        assertEquals("sum (0.30, 0.40, 0.10)", lines[5])
+        assertEquals(6, lines.size, "$lines")
+        val one = HintText.of(state(), words).lines()[0]
+        assertTrue(!one.contains("Σ") && one.startsWith("Cres = F(D)·("), one)
     }
 
     @Test

@@ -48,5 +48,7 @@ public object ProbeText {
     private fun f1(x: Double) = "%.1f".format(Locale.ROOT, x)
     private fun f2(x: Double) = "%.2f".format(Locale.ROOT, x)
     private fun f3(x: Double) = "%.3f".format(Locale.ROOT, x)
-    private fun rgb(v: Vector3dc) = "(${f2(v.x())}, ${f2(v.y())}, ${f2(v.z())})"
+
+    /** An rgb triple as the readings write it: "(0.12, 0.34, 0.56)" (two decimals, before the 0-1 clamp). */
+    public fun rgb(v: Vector3dc): String = "(${f2(v.x())}, ${f2(v.y())}, ${f2(v.z())})"
 }

@@ -32,11 +32,11 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
 
     override fun lightColor(j: Int): Vector3fc = if (j == 0) lighting.lightColor else extra.color(j)
 
-    /** Light [j]'s hue (channels 0-1): light 0's is the workbench's [controls]' light colour. */
-    public fun lightHue(j: Int): Vector3fc = if (j == 0) controls.lightColor else extra.hue(j)
+    override val maxLights: Int get() = LightingVariant.MAX_LIGHTS
 
-    /** Light [j]'s intensity I: light 0's is the workbench's. */
-    public fun lightIntensity(j: Int): Float = if (j == 0) controls.intensity else extra.intensity(j)
+    override fun lightHue(j: Int): Vector3fc = if (j == 0) controls.lightColor else extra.hue(j)
+
+    override fun lightIntensity(j: Int): Float = if (j == 0) controls.intensity else extra.intensity(j)
 
     override fun placeLight(x: Float, y: Float, z: Float): Boolean = placeLight(0, x, y, z)
 

@@ -59,6 +59,15 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     /** The light the height control and the colour controls act on: the one touched last (index into [lights]). */
     public open val selectedLight: Int get() = 0
 
+    /** The most lights the workbench may have here: MAX_LIGHTS where touch drags them, 1 in Nine Cubes. */
+    public open val maxLights: Int get() = 1
+
+    /** Light [j]'s hue (channels 0-1), j < [lightCount]: light 0's is the workbench's [controls]' light colour. */
+    public open fun lightHue(j: Int): Vector3fc = controls.lightColor
+
+    /** Light [j]'s intensity I, j < [lightCount]: light 0's is the workbench's. */
+    public open fun lightIntensity(j: Int): Float = controls.intensity
+
     /** Light [j]'s world position (j < [lightCount]). */
     internal open fun lightPosition(j: Int): Vector3fc = light
 
