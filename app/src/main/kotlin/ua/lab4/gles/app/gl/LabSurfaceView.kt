@@ -8,7 +8,6 @@ import android.view.MotionEvent
 import android.view.SurfaceHolder
 import org.joml.Vector3f
 import org.joml.Vector3fc
-import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.render.LightingRenderer
 import ua.lab4.gles.engine.scene.AnimationClock
@@ -137,17 +136,7 @@ class LabSurfaceView(
      * UI thread. One queued event per shot; nothing is done per frame.
      */
     fun readForShot(onRead: (ShotGlState) -> Unit) = queueEvent {
-        val lab = engine.lab
-        val probe = lab.scene.probe
-        val xy = FloatArray(2)
-        val shown = probe.active && // its arrows are drawn, switch on or off
-            ScreenRay().project(lab.viewProjection, Vector3f(probe.worldPoint(lab.scene)), lab.width, lab.height, xy)
-        val state = ShotGlState(
-            snapshots.take(),
-            lab.covered,
-            if (shown) xy[0].toInt() to xy[1].toInt() else null,
-            clock.elapsedSeconds()
-        )
+        val state = ShotGlState.read(engine.lab, snapshots.take(), clock.elapsedSeconds())
         post { onRead(state) }
     }
 

@@ -1,7 +1,10 @@
 package ua.lab4.gles.app.gl
 
+import org.joml.Vector3f
 import ua.lab4.gles.engine.camera.CoveredEdges
+import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.scene.LabSnapshot
+import ua.lab4.gles.engine.scene.LightingLab
 
 /**
  * What the GL thread knows of the frame a report shot shows: the lab's [snapshot], what the UI [covered], the
@@ -13,4 +16,22 @@ class ShotGlState(
     val covered: CoveredEdges,
     val probePixel: Pair<Int, Int>?,
     val time: Double
-)
+) {
+    companion object {
+        /** GL thread: what [lab] shows now, its [snapshot] taken, at animation time [time]. */
+        fun read(lab: LightingLab, snapshot: LabSnapshot, time: Double): ShotGlState {
+            val probe = lab.scene.probe
+            val xy = FloatArray(2)
+            val shown = probe.active &&
+                // its arrows are drawn, switch on or off
+                ScreenRay().project(
+                    lab.viewProjection,
+                    Vector3f(probe.worldPoint(lab.scene)),
+                    lab.width,
+                    lab.height,
+                    xy
+                )
+            return ShotGlState(snapshot, lab.covered, if (shown) xy[0].toInt() to xy[1].toInt() else null, time)
+        }
+    }
+}
