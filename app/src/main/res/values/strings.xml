@@ -73,7 +73,7 @@
     <string name="lights_selected">Light %1$d of %2$d (touched last)</string>
     <string name="lights_camera">One light, the camera’s: it moves with you</string>
     <string name="lights_why_camera">the one light here is the camera’s</string>
-    <string name="lights_why_full">at most %1$d lights</string>
+    <string name="lights_why_full">the most there can be is %1$d</string>
     <string name="lights_why_first">light 1 always stays</string>
     <string name="lights_disabled" translatable="false">%1$s: %2$s</string>
     <string name="label_light_n">Light %1$d</string>

@@ -100,7 +100,7 @@ class LightsPanelTest {
         assertEquals(4, count())
         assertEquals("Light 4 of 4 (touched last)", row.line.text.toString())
         assertFalse("four is the most", row.add.isEnabled)
-        assertEquals("Add light: at most 4 lights", row.add.contentDescription)
+        assertEquals("Add light: the most there can be is 4", row.add.contentDescription)
         tap(row.add)
         assertEquals(4, count())
 
