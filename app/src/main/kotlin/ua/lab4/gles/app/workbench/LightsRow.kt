@@ -5,6 +5,7 @@ import android.graphics.drawable.GradientDrawable
 import android.util.TypedValue
 import android.view.Gravity
 import android.widget.Button
+import android.widget.LinearLayout
 import android.widget.TextView
 import org.joml.Vector3fc
 import ua.lab4.gles.R
@@ -42,6 +43,16 @@ class LightsRow(context: Context, onAdd: () -> Unit, onRemove: () -> Unit) {
 
     val add: Button = PanelStyle.button(context, R.string.light_add, onAdd)
     val remove: Button = PanelStyle.button(context, R.string.light_remove_none, onRemove)
+
+    /**
+     * The two buttons, one a line (as the model's radio pairs): side by side, at font scale 2.0 on a 360 dp phone the
+     * second was cut off at the panel's edge, and halves of a landscape panel broke «Прибрати» inside the word.
+     */
+    val buttons: LinearLayout = LinearLayout(context).apply {
+        orientation = LinearLayout.VERTICAL
+        addView(add)
+        addView(remove)
+    }
 
     /**
      * Shows [lights] (light 1's colour and intensity are [c]'s), and names and shows the selected light's colour in

@@ -113,7 +113,7 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
             )
             addView(row(*presetButtons.values.toTypedArray()))
             addView(lightsRow.line)
-            addView(row(lightsRow.add, lightsRow.remove))
+            addView(lightsRow.buttons)
             sliders.values.forEach { addView(it) }
             addView(row(ambient, diffuse, specular, attenuation))
             addView(row(model.ambientInside))
