@@ -32,6 +32,8 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
 
     override fun lightColor(j: Int): Vector3fc = if (j == 0) lighting.lightColor else extra.color(j)
 
+    override val maxLights: Int get() = LightingVariant.MAX_LIGHTS
+
     override fun lightHue(j: Int): Vector3fc = if (j == 0) controls.lightColor else extra.hue(j)
 
     override fun lightIntensity(j: Int): Float = if (j == 0) controls.intensity else extra.intensity(j)
