@@ -33,7 +33,7 @@
     <string name="swatch_blue">синій</string>
     <string name="hint_probing">Зонд увімкнено: торкніться поверхні, щоб виміряти в точці, ведіть пальцем, щоб пересунути. Вимкніть його, щоб знову рухати світло.</string>
     <string name="probe_reading">Зонд: θ %1$s°, α %2$s°, cosθ %3$s, cosᵖα %4$s, D %5$s, F(D) %6$s\nфонова %7$s + дифузна %8$s + дзеркальна %9$s = %10$s</string>
-    <string name="probe_legend">Стрілки: N біла, L жовта (до світла), R рожева (відбита), V блакитна (до ока, видно як точку)</string>
+    <string name="probe_legend">Стрілки: N біла, L жовта (до світла, по одній на кожне), R рожева (відбита; у Блінна – Фонга замість неї H фіолетова, посередині між L і V), V блакитна (до ока, видно як точку)</string>
     <string name="height_value">висота %1$s</string>
     <string name="pitch_value">нахил %1$s°</string>
     <string name="spoken_ka">коефіцієнт фонового відбиття</string>

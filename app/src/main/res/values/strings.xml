@@ -41,7 +41,7 @@
     <string name="swatch_blue">blue</string>
     <string name="hint_probing">Probe on: touch a surface to probe it, drag to move along it. Switch it off to move the light again.</string>
     <string name="probe_reading">Probe: θ %1$s°, α %2$s°, cosθ %3$s, cosᵖα %4$s, D %5$s, F(D) %6$s\nambient %7$s + diffuse %8$s + specular %9$s = %10$s</string>
-    <string name="probe_legend">Arrows: N white, L yellow (to the light), R pink (mirrored), V cyan (to the eye, seen end-on)</string>
+    <string name="probe_legend">Arrows: N white, L yellow (to the light, one per light), R pink (mirrored; with Blinn-Phong H violet, halfway between L and V, instead), V cyan (to the eye, seen end-on)</string>
     <string name="height_value">height %1$s</string>
     <string name="pitch_value">pitch %1$s°</string>
     <string name="spoken_ka">ambient coefficient</string>
