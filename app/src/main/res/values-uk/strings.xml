@@ -66,6 +66,8 @@
     <string name="lights_why_camera">тут єдине світло – у камері</string>
     <string name="lights_why_full">джерел світла – щонайбільше %1$d</string>
     <string name="lights_why_first">світло 1 лишається завжди</string>
+    <string name="light_next">Наступне світло</string>
+    <string name="lights_why_one">світло лише одне</string>
     <string name="label_light_n">Світло %1$d</string>
     <string name="spoken_intensity_n">інтенсивність світла %1$d</string>
     <string name="height_of_light">світло %1$d: %2$s</string>

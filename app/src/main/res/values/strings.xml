@@ -75,6 +75,8 @@
     <string name="lights_why_camera">the one light here is the camera’s</string>
     <string name="lights_why_full">the most there can be is %1$d</string>
     <string name="lights_why_first">light 1 always stays</string>
+    <string name="light_next">Next light</string>
+    <string name="lights_why_one">there is one light</string>
     <string name="lights_disabled" translatable="false">%1$s: %2$s</string>
     <string name="label_light_n">Light %1$d</string>
     <string name="spoken_intensity_n">intensity of light %1$d</string>

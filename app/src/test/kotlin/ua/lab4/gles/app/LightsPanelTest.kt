@@ -75,6 +75,26 @@ class LightsPanelTest {
     }
 
     @Test
+    fun `Next light selects each light in turn with one pointer, moving none, and the colour controls follow`() =
+        onBench {
+            assertFalse("one light: no next one", row.next.isEnabled)
+            assertEquals("Next light: there is one light", row.next.contentDescription)
+            tap(row.add)
+            tap(row.add)
+            assertEquals(2, selected())
+            val before = view.onGlThread { (0 until 3).map { Vector3f(lab.scene.lights.position(it)) } }
+            assertTrue(row.next.isEnabled)
+            assertEquals(null, row.next.contentDescription)
+            tap(row.next)
+            assertEquals("after light 3 comes light 1", 0, selected())
+            assertEquals("Light 1 of 3 (touched last)", row.line.text.toString())
+            tap(row.next)
+            assertEquals(1, selected())
+            assertEquals("Light 2 of 3 (touched last)", row.line.text.toString())
+            assertEquals(before, view.onGlThread { (0 until 3).map { Vector3f(lab.scene.lights.position(it)) } })
+        }
+
+    @Test
     fun `add and remove with one pointer reach the engine on the GL thread, and the panel follows`() = onBench {
         assertEquals("One light", row.line.text.toString())
         assertFalse("one light: nothing to remove", row.remove.isEnabled)

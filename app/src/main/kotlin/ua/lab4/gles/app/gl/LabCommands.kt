@@ -29,6 +29,9 @@ interface LabCommands {
     /** Removes the current mode's light added last (light 1 stays). */
     fun removeLight()
 
+    /** Selects the current mode's light [index] without moving it (as a press on it does); no such light: nothing. */
+    fun selectLight(index: Int)
+
     /**
      * Gives the current mode's light [index] (0 = light 1, whose colour and intensity are the controls') the [hue]
      * (channels 0-1) and [intensity]; an index the scene no longer has changes nothing.

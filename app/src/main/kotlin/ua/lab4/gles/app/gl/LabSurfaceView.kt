@@ -88,6 +88,11 @@ class LabSurfaceView(
         reports.publish()
     }
 
+    override fun selectLight(index: Int) = onGl {
+        engine.lab.selectLight(index)
+        reports.publish()
+    }
+
     override fun setLightColor(index: Int, hue: Vector3fc, intensity: Float) {
         val copy = Vector3f(hue) // the caller's vector belongs to the UI thread
         onGl {

@@ -15,12 +15,14 @@ import ua.lab4.gles.engine.lighting.LightingControls
 /**
  * The workbench's point lights: a [line] saying how many there are and which one is selected, with a dot of its
  * colour ("Light 2 of 3 (touched last)"; in Nine Cubes that its one light is the camera's), and the buttons
- * «Додати світло» ([add]) and «Прибрати світло N» ([remove], the light added last). A button that cannot act is
- * disabled and TalkBack hears why (the most lights, light 1 stays, the camera's light). 48 dp targets; platform
- * widgets only. [onAdd] and [onRemove] are called on a tap. It also names the light colour swatches and the
+ * «Додати світло» ([add]), «Прибрати світло N» ([remove], the light added last) and «Наступне світло» ([next]:
+ * selects the next light without moving it, so one pointer or TalkBack can reach each light's colour and height
+ * without pressing on its point). A button that cannot act is disabled and TalkBack hears why (the most lights,
+ * light 1 stays, only one light, the camera's light). 48 dp targets; platform widgets only. [onAdd], [onRemove] and
+ * [onNext] are called on a tap. It also names the light colour swatches and the
  * intensity slider after the selected light ([show]). UI thread only.
  */
-class LightsRow(context: Context, onAdd: () -> Unit, onRemove: () -> Unit) {
+class LightsRow(context: Context, onAdd: () -> Unit, onRemove: () -> Unit, onNext: () -> Unit) {
     private val res = context.resources
     private val light = res.getString(R.string.label_light_color)
     private val spokenIntensity = res.getString(R.string.spoken_intensity)
@@ -43,15 +45,17 @@ class LightsRow(context: Context, onAdd: () -> Unit, onRemove: () -> Unit) {
 
     val add: Button = PanelStyle.button(context, R.string.light_add, onAdd)
     val remove: Button = PanelStyle.button(context, R.string.light_remove_none, onRemove)
+    val next: Button = PanelStyle.button(context, R.string.light_next, onNext)
 
     /**
-     * The two buttons, one a line (as the model's radio pairs): side by side, at font scale 2.0 on a 360 dp phone the
+     * The buttons, one a line (as the model's radio pairs): side by side, at font scale 2.0 on a 360 dp phone the
      * second was cut off at the panel's edge, and halves of a landscape panel broke «Прибрати» inside the word.
      */
     val buttons: LinearLayout = LinearLayout(context).apply {
         orientation = LinearLayout.VERTICAL
         addView(add)
         addView(remove)
+        addView(next)
     }
 
     /**
@@ -87,6 +91,8 @@ class LightsRow(context: Context, onAdd: () -> Unit, onRemove: () -> Unit) {
             remove.setText(R.string.light_remove_none)
         }
         remove.contentDescription = disabled(remove, why ?: res.getString(R.string.lights_why_first))
+        next.isEnabled = lights.count > 1
+        next.contentDescription = disabled(next, why ?: res.getString(R.string.lights_why_one))
     }
 
     /** What TalkBack says for [button]: its text, and [why] it does nothing when it is disabled. */

@@ -104,6 +104,11 @@ class WorkbenchController(
 
     override fun onRemoveLight() = commands.removeLight()
 
+    override fun onNextLight() {
+        val now = currentLights
+        if (now.count > 1) commands.selectLight((now.selected + 1) % now.count)
+    }
+
     override fun onLightColor(index: Int, hue: Vector3fc, intensity: Float) {
         lights[mode] = currentLights.withLight(index, hue, intensity)
         commands.setLightColor(index, hue, intensity)

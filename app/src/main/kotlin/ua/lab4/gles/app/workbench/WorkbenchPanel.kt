@@ -43,6 +43,8 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
 
         fun onRemoveLight()
 
+        fun onNextLight()
+
         /** Light [index] (>= 1: light 1's are the controls) gets [hue] (channels 0-1) and [intensity]. */
         fun onLightColor(index: Int, hue: Vector3fc, intensity: Float)
     }
@@ -66,8 +68,8 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         button(PanelWords.presetLabel(preset)) { listener.onPreset(preset) }
     }
 
-    /** How many lights, which one is selected; add and remove. */
-    val lightsRow = LightsRow(context, listener::onAddLight, listener::onRemoveLight)
+    /** How many lights, which one is selected; add, remove, and the next one selected. */
+    val lightsRow = LightsRow(context, listener::onAddLight, listener::onRemoveLight, listener::onNextLight)
 
     /** The six sliders (intensity: the selected light's). */
     val sliders: Map<SliderScale, SliderRow> = SliderScale.entries.associateWith { scale ->

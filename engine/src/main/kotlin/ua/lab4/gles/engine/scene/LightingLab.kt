@@ -177,6 +177,15 @@ public class LightingLab {
         return (scene as? LitByDraggedLight)?.addLight(matrices::graspable) == true
     }
 
+    /**
+     * Selects the current scene's light [index] (0: light 1), as a press on it does, without moving it: the one the
+     * height control and the colour controls act on next. Ends every gesture. True when the selection changed.
+     */
+    public fun selectLight(index: Int): Boolean {
+        endGestures()
+        return (scene as? LitByDraggedLight)?.selectLight(index) == true
+    }
+
     /** Removes the light added last to the current scene (light 1 stays). Ends every gesture. True when removed. */
     public fun removeLight(): Boolean = endGestures().let { (scene as? LitByDraggedLight)?.removeLight() == true }
 

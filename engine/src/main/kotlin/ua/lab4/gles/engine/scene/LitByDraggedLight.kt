@@ -61,6 +61,13 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
         return true
     }
 
+    /** Selects light [j] (no such light: nothing); true when the selection changed. */
+    internal fun selectLight(j: Int): Boolean {
+        val before = lightDrag.selected
+        lightDrag.select(j)
+        return lightDrag.selected != before
+    }
+
     /** Removes the light added last; false when light 1 is the only one. */
     internal fun removeLight(): Boolean = lightDrag.remove().also { if (it) refreshLighting() }
 

@@ -89,6 +89,21 @@ class SeveralLightsTest {
     }
 
     @Test
+    fun `selectLight picks a light without moving any; no such light changes nothing`() {
+        lab.addLight()
+        val before = (0..1).map { position(it) }
+        assertTrue(lab.selectLight(0))
+        assertEquals(0, lab.scene.selectedLight)
+        assertFalse(lab.selectLight(0), "already selected")
+        assertFalse(lab.selectLight(2))
+        assertFalse(lab.selectLight(-1))
+        assertEquals(0, lab.scene.selectedLight)
+        assertEquals(before, (0..1).map { position(it) })
+        lab.select(Mode.NINE_CUBES)
+        assertFalse(lab.selectLight(0))
+    }
+
+    @Test
     fun `a cancelled press puts every light and the selection back`() {
         lab.addLight()
         val before = (0..1).map { position(it) }
