@@ -89,7 +89,7 @@ class SeveralLightsTest {
     }
 
     @Test
-    fun `selectLight picks a light without moving any; no such light changes nothing`() {
+    fun `selectLight picks a light without moving any, and no such light changes nothing`() {
         lab.addLight()
         val before = (0..1).map { position(it) }
         assertTrue(lab.selectLight(0))
