@@ -35,15 +35,12 @@ object FormulaOmml {
         val several = formula.lights > 1
         fun joined(terms: List<FormulaTerm>) = terms.joinToString(PLUS) { term(it, l, several) }
         if (formula.terms.isEmpty()) return Omml.upright("0")
-        val (ambient, rest) = formula.terms.partition { it.kind == TermKind.AMBIENT }
-        val ambientPlus = if (ambient.isEmpty()) "" else joined(ambient) + PLUS
-        if (several && rest.isNotEmpty()) {
-            val dim = if (formula.dimmed) Omml.italic("F") + Omml.delimited(indexed("D", true)) + DOT else ""
-            return ambientPlus + Omml.sub(Omml.upright("∑"), Omml.italic("j")) + dim + Omml.delimited(joined(rest))
-        }
-        if (!formula.dimmed) return joined(formula.terms)
-        if (!formula.ambientOutside) return F_OF_D + DOT + Omml.delimited(joined(formula.terms))
-        return if (rest.isEmpty()) joined(ambient) else ambientPlus + F_OF_D + DOT + Omml.delimited(joined(rest))
+        val grouped = formula.grouped
+        if (grouped.isEmpty()) return joined(formula.ungrouped)
+        val sigma = if (several) Omml.sub(Omml.upright("∑"), Omml.italic("j")) else ""
+        val dim = if (formula.dimmed) Omml.italic("F") + Omml.delimited(indexed("D", several)) + DOT else ""
+        val before = formula.ungrouped.let { if (it.isEmpty()) "" else joined(it) + PLUS }
+        return before + sigma + dim + Omml.delimited(joined(grouped))
     }
 
     /** What the options change: j's range, Blinn-Phong's cos α, the per-vertex blend. */

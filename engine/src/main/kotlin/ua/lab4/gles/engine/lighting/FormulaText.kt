@@ -29,14 +29,12 @@ public object FormulaText {
         val j = if (formula.lights > 1) "j" else ""
         fun joined(terms: List<FormulaTerm>) = terms.joinToString(" + ") { term(it, j) }
         if (formula.terms.isEmpty()) return "0"
-        val (ambient, rest) = formula.terms.partition { it.kind == TermKind.AMBIENT }
-        if (formula.lights > 1 && rest.isNotEmpty()) {
-            val share = if (formula.dimmed) "F(Dj)·(${joined(rest)})" else "(${joined(rest)})"
-            return (if (ambient.isEmpty()) "" else "${joined(ambient)} + ") + "Σ $share"
-        }
-        if (!formula.dimmed) return joined(formula.terms)
-        if (!formula.ambientOutside) return "F(D)·(${joined(formula.terms)})"
-        return if (rest.isEmpty()) joined(ambient) else "${joined(ambient)} + F(D)·(${joined(rest)})"
+        val grouped = formula.grouped
+        if (grouped.isEmpty()) return joined(formula.ungrouped)
+        val sigma = if (formula.lights > 1) "Σ " else ""
+        val dim = if (formula.dimmed) "F(D$j)·" else ""
+        val before = formula.ungrouped.let { if (it.isEmpty()) "" else "${joined(it)} + " }
+        return "$before$sigma$dim(${joined(grouped)})"
     }
 
     /** What the options change, as symbols: α for Blinn-Phong; per vertex, the corners P₁..P₃ blended by weight. */

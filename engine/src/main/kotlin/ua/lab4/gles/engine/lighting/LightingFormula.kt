@@ -29,6 +29,20 @@ public data class LightingFormula(
      */
     val lights: Int = 1
 ) {
+    /**
+     * The terms in brackets: what F(D) multiplies (all of them, or all but the ambient term when it stands outside)
+     * and, with several lights, what Σ_j sums (all but the ambient term); empty when nothing is bracketed.
+     */
+    val grouped: List<FormulaTerm>
+        get() = when {
+            lights > 1 || (dimmed && ambientOutside) -> terms.filter { it.kind != TermKind.AMBIENT }
+            dimmed -> terms
+            else -> emptyList()
+        }
+
+    /** The terms before the brackets, each written as it stands: [terms] without [grouped]. */
+    val ungrouped: List<FormulaTerm> get() = terms - grouped.toSet()
+
     public companion object {
         /** The general model with symbols, F(D) on every term, F(D) = 1/(1 + kq·D²): the report's formula (1). */
         public val GENERAL: LightingFormula = LightingFormula(

@@ -80,8 +80,12 @@ public object LightingModel {
         color.zero()
         for (j in 0 until count) {
             val p = lights.position(j)
-            val l = terms[j].toLight.set(p.x().toDouble(), p.y().toDouble(), p.z().toDouble())
-            evaluate(lighting, point, normal, l, lights.color(j), eye, surface, terms[j], withAmbient = j == 0)
+            lightPosition.set(p.x().toDouble(), p.y().toDouble(), p.z().toDouble())
+            evaluate(
+                lighting, point, normal, lightPosition, lights.color(j), eye, surface, terms[j],
+                withAmbient =
+                    j == 0
+            )
             color.add(terms[j].color)
         }
     }
@@ -99,7 +103,7 @@ public object LightingModel {
     /**
      * One light's quantities, as [evaluate] with the light's own C = [lightColor]; without [withAmbient] the ambient
      * term is 0 (it is counted once, with light 0). With more than one light in the variant the ambient term stands
-     * outside F(D), as the shader has it. [light] may be [into]'s own toLight (it is read before being written).
+     * outside F(D), as the shader has it.
      */
     @Suppress("LongParameterList", "LongMethod")
     public fun evaluate(

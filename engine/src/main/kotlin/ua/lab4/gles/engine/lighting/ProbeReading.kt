@@ -18,6 +18,9 @@ public class ProbeReading {
     /** Σ of the lights' [PhongTerms.color]: Ka·Ca·Cp + Σ_j (diffuse_j + specular_j), unclamped. */
     public val color: Vector3d = Vector3d()
 
+    /** Scratch: the light being evaluated, in double precision (LightingModel.evaluateAll). */
+    internal val lightPosition: Vector3d = Vector3d()
+
     /** Light 0's terms (the whole reading when there is one light). */
     public val first: PhongTerms get() = terms[0]
 

@@ -162,10 +162,9 @@ public class LightingLab {
      */
     public fun placeLight(mode: Mode, x: Float, y: Float, z: Float, index: Int = 0): Boolean {
         endGestures()
-        val s = scenes.getValue(mode)
-        val placed = if (index == 0) s.placeLight(x, y, z) else (s as? LitByDraggedLight)?.placeLight(index, x, y, z)
-        if (placed == true && mode == this.mode) refreshView()
-        return placed == true
+        val placed = scenes.getValue(mode).placeLight(index, x, y, z)
+        if (placed && mode == this.mode) refreshView()
+        return placed
     }
 
     /**

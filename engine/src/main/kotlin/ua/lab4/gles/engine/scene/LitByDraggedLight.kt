@@ -38,12 +38,9 @@ public sealed class LitByDraggedLight(mode: Mode, lighting: Lighting, initialLig
 
     override fun lightIntensity(j: Int): Float = if (j == 0) controls.intensity else extra.intensity(j)
 
-    override fun placeLight(x: Float, y: Float, z: Float): Boolean = placeLight(0, x, y, z)
-
-    /** Moves light [j] as [placeLight] does light 0; false when there is no light [j]. */
-    internal fun placeLight(j: Int, x: Float, y: Float, z: Float): Boolean {
-        if (j !in 0 until lightCount) return false
-        lightDrag.set(j, x, y, z)
+    override fun placeLight(index: Int, x: Float, y: Float, z: Float): Boolean {
+        if (index !in 0 until lightCount) return false
+        lightDrag.set(index, x, y, z)
         return true
     }
 

@@ -99,10 +99,11 @@ public sealed class Scene(public val mode: Mode, lighting: Lighting) {
     public abstract val adjustedValue: Float
 
     /**
-     * Moves the scene's light to ([x], [y], [z]) (kept in the box touch keeps it in) when touch moves a light here;
-     * returns false, changing nothing, where the light is not placed by hand (Nine Cubes: it is the camera's).
+     * Moves the scene's light [index] (0: light 1) to ([x], [y], [z]) (kept in the box touch keeps it in) when touch
+     * moves lights here; returns false, changing nothing, when there is no such light or the light is not placed by
+     * hand (Nine Cubes: it is the camera's).
      */
-    internal open fun placeLight(x: Float, y: Float, z: Float): Boolean = false
+    internal open fun placeLight(index: Int, x: Float, y: Float, z: Float): Boolean = false
 
     /** The projection's near plane for this scene's camera, world units ([Projection.NEAR] or NEAR_FRAMED). */
     public open val near: Float get() = Projection.NEAR

@@ -31,7 +31,7 @@ public class VectorProbe {
     private val worldNormal = Vector3f()
     private val pointD = Vector3d()
     private val normalD = Vector3d()
-    private val lightD = Vector3d()
+    private val reading = ProbeReading()
     private val eyeD = Vector3d()
 
     /**
@@ -85,15 +85,8 @@ public class VectorProbe {
      * Fills [into] with the formula's quantities at the probed point of [scene], light 1 alone (what the scene draws
      * when it has one light); false (untouched) when inactive.
      */
-    public fun read(scene: Scene, into: PhongTerms): Boolean {
-        if (!active || objectIndex >= scene.objects.size) return false
-        pointD.set(worldPoint(scene))
-        normalD.set(worldNormal(scene))
-        lightD.set(scene.light)
-        eyeD.set(scene.camera.eye)
-        LightingModel.evaluate(scene.lighting, pointD, normalD, lightD, eyeD, scene.surfaceColorOf(objectIndex), into)
-        return true
-    }
+    public fun read(scene: Scene, into: PhongTerms): Boolean =
+        read(scene, reading).also { if (it) into.set(reading.first) }
 
     /** Fills [into] with every light's quantities at the probed point and their sum; false (untouched) when inactive. */
     public fun read(scene: Scene, into: ProbeReading): Boolean {
