@@ -29,7 +29,10 @@ resources() {
     --java "$GEN_DIR" --proguard "$OUT_DIR/aapt-rules.pro" --output-text-symbols "$OUT_DIR/R.txt" \
     -o "$OUT_DIR/resources.ap_" "$OUT_DIR/res.zip"
   aapt2 link -I "$FRAMEWORK_RES" --manifest "$OUT_DIR/AndroidManifest.xml" \
-    -o "$OUT_DIR/resources-release.ap_" "$OUT_DIR/res.zip"
+    -o "$OUT_DIR/resources-linked.ap_" "$OUT_DIR/res.zip"
+  # As AGP's shrinkResources does for a release: the resource table keeps ids and values but not the names (the
+  # code reaches every resource through R, never by name), which saves ~2 KB of the uncompressed resources.arsc.
+  aapt2 optimize --enable-resource-obfuscation -o "$OUT_DIR/resources-release.ap_" "$OUT_DIR/resources-linked.ap_"
 }
 
 aar_classes() {

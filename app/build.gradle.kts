@@ -21,6 +21,8 @@ android {
     buildTypes {
         release {
             isMinifyEnabled = true
+            // Drops unused resources; the Maven twin (app/android-build.sh) runs aapt2 optimize for the same end.
+            isShrinkResources = true
             proguardFiles(getDefaultProguardFile("proguard-android-optimize.txt"), "proguard-rules.pro")
             // Signed with the debug key so it installs; use your own signingConfig for a store release.
             signingConfig = signingConfigs.getByName("debug")

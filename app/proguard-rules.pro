@@ -4,3 +4,24 @@
 # The renderer entry point keeps its name so a crash trace and dexdump name it.
 -keepnames class ua.lab4.gles.app.gl.GlesRenderer
 -keepnames class ua.lab4.gles.app.MainActivity
+# JOML's defaults, known to R8 so it drops the code they switch off. NO_UNSAFE: plain Java copies instead of
+# sun.misc.Unsafe, which Android only reaches through hidden API; the copies are what JOML falls back to anyway.
+-assumevalues class org.joml.Options {
+  static boolean DEBUG return false;
+  static boolean NO_UNSAFE return true;
+  static boolean FORCE_UNSAFE return false;
+  static boolean FASTMATH return false;
+  static boolean SIN_LOOKUP return false;
+  static boolean USE_MATH_FMA return false;
+}
+# Kotlin's null checks on parameters and platform values: Android never passes null where the code says non-null,
+# and a null would still fail at its first use.
+-assumenosideeffects class kotlin.jvm.internal.Intrinsics {
+  public static void checkNotNull(...);
+  public static void checkNotNullParameter(...);
+  public static void checkNotNullExpressionValue(...);
+  public static void checkExpressionValueIsNotNull(...);
+  public static void checkParameterIsNotNull(...);
+  public static void checkReturnedValueIsNotNull(...);
+  public static void checkFieldIsNotNull(...);
+}

@@ -62,7 +62,7 @@ class MainActivity : Activity() {
         setActionBar(screen.toolbar)
         if (!GlStartup.hasEs3(this)) return screen.showMessage(getString(R.string.no_gles3))
         val lab = LabStateBundle.restoreLab(savedInstanceState, clock)
-        stageController = StageController(this, screen, lab, clock, onChanged = ::updateMenu).apply {
+        stageController = StageController(this, screen, lab, clock, onChanged = { updateMenu() }).apply {
             panelOpen = LabStateBundle.panelOpen(savedInstanceState)
         }.also { reportShot = ReportShot(this, screen, it) }
         showMode(lab.mode)

@@ -11,7 +11,7 @@ import ua.lab4.gles.engine.lighting.ProbeReading
  */
 class ProbeReadout(
     private val intervalNanos: Long = DEFAULT_INTERVAL_NANOS,
-    private val nanoTime: () -> Long = System::nanoTime,
+    private val nanoTime: () -> Long = { System.nanoTime() },
     private val onChanged: (delayMillis: Long) -> Unit
 ) {
     private val lock = Any()

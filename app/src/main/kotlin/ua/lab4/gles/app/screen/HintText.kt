@@ -73,7 +73,7 @@ object HintText {
         }
         val oneLine = state.landscape && !state.panelOpen
         val formula = FormulaText.of(state.controls, state.lights).let { if (oneLine) it.replace("\n", "; ") else it }
-        val lines = buildList {
+        val lines = ArrayList<String>().apply {
             add(formula)
             if (state.panelOpen) addAll(modelLines(state, words.model))
             val probe = state.probe
@@ -88,7 +88,7 @@ object HintText {
     }
 
     /** One line per model switch that is not the assignment's choice (several lights force the ambient outside). */
-    private fun modelLines(state: HintState, words: ModelWords): List<String> = buildList {
+    private fun modelLines(state: HintState, words: ModelWords): List<String> = ArrayList<String>().apply {
         val c = state.controls
         when {
             state.lights > 1 -> add(words.ambientForced)
@@ -103,7 +103,7 @@ object HintText {
         if (r.count == 1) return listOf(fill(words.probeReading, ProbeText.fields(r.first)))
         val w = words.probeLights
         val fields = List(r.count) { ProbeText.fields(r.terms[it]) }
-        return buildList {
+        return ArrayList<String>().apply {
             add(fill(w.head, listOf(fields[0][AMBIENT])))
             for ((j, f) in fields.withIndex()) {
                 add(w.light.format(Locale.ROOT, j + 1, *f.subList(0, AMBIENT).toTypedArray(), f[DIFFUSE], f[SPECULAR]))

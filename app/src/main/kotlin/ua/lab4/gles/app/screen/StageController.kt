@@ -36,12 +36,20 @@ class StageController(
     val glView: LabSurfaceView = GlStartup.createView(activity, lab, clock, events = this)
 
     /** The mode, the probe switch, each mode's controls, and the panel. */
-    val workbench = WorkbenchController(activity, lab, glView, glView.probeReadout, ::refresh)
+    val workbench = WorkbenchController(activity, lab, glView, glView.probeReadout) { refresh() }
 
     private val heightControl = HeightControl(activity, glView)
 
     /** The GL view with the height control, the hint and the panel over it. */
-    val layout = StageLayout(activity, glView, heightControl, screen.hint, workbench.panel, glView::cover, ::refresh)
+    val layout = StageLayout(
+        activity,
+        glView,
+        heightControl,
+        screen.hint,
+        workbench.panel,
+        onCover = { right, bottom -> glView.cover(right, bottom) },
+        onShape = { refresh() }
+    )
 
     private val hints = HintPresenter(activity, screen.hint, layout, heightControl, workbench)
 

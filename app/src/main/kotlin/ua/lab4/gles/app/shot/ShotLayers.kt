@@ -33,7 +33,7 @@ class ShotLayers(private val window: Window, private val handler: Handler) {
             val ui = Bitmap.createBitmap(decor.width, decor.height, Bitmap.Config.ARGB_8888)
             PixelCopy.request(window, ui, { uiResult ->
                 if (uiResult != PixelCopy.SUCCESS) return@request done(null, reason("window", uiResult))
-                if (!ShotPicture.hasHole(ui.width, ui.height, ui::getPixel, glRect)) drawUi(ui)
+                if (!ShotPicture.hasHole(ui.width, ui.height, { x, y -> ui.getPixel(x, y) }, glRect)) drawUi(ui)
                 done(Layers(frame, ui), null)
             }, handler)
         }, handler)

@@ -1,5 +1,6 @@
 package ua.lab4.gles.app.shot
 
+import java.util.regex.Pattern
 import ua.lab4.gles.engine.scene.Mode
 
 /**
@@ -15,8 +16,10 @@ object ShotName {
 
     /** `<stem>-<n>` with n the next free number among [existing] file names (any extension, any other stems). */
     fun next(stem: String, existing: Collection<String>): String {
-        val pattern = Regex(Regex.escape(stem) + "-([0-9]{1,9})\\.[A-Za-z]+")
-        val largest = existing.mapNotNull { pattern.matchEntire(it)?.groupValues?.get(1)?.toInt() }.maxOrNull() ?: 0
+        val pattern = Pattern.compile(Pattern.quote(stem) + "-([0-9]{1,9})\\.[A-Za-z]+")
+        val largest = existing.mapNotNull { name ->
+            pattern.matcher(name).takeIf { it.matches() }?.group(1)?.toInt()
+        }.maxOrNull() ?: 0
         return "$stem-${largest + 1}"
     }
 }

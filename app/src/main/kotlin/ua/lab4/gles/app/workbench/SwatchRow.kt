@@ -44,7 +44,7 @@ class SwatchRow(
         orientation = HORIZONTAL
         gravity = Gravity.CENTER_VERTICAL
         addView(title)
-        val choices = buildList {
+        val choices = ArrayList<Pair<String, Vector3fc?>>().apply {
             if (ownLabel != null) add(ownLabel to null)
             ColorSwatch.entries.forEach { add(swatchNames.getValue(it) to it.rgb) }
         }

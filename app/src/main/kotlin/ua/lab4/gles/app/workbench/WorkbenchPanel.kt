@@ -69,7 +69,12 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
     }
 
     /** How many lights, which one is selected; add, remove, and the next one selected. */
-    val lightsRow = LightsRow(context, listener::onAddLight, listener::onRemoveLight, listener::onNextLight)
+    val lightsRow = LightsRow(
+        context,
+        onAdd = { listener.onAddLight() },
+        onRemove = { listener.onRemoveLight() },
+        onNext = { listener.onNextLight() }
+    )
 
     /** The six sliders (intensity: the selected light's). */
     val sliders: Map<SliderScale, SliderRow> = SliderScale.entries.associateWith { scale ->

@@ -1,5 +1,7 @@
 package ua.lab4.gles.engine.gl
 
+import java.util.regex.Pattern
+
 /**
  * The text of one GLSL ES shader file, loaded from the engine's resources (`/ua/lab4/gles/shaders/`), with
  * `#define` lines inserted right after its `#version` line. Variants are made this way, not by copying files. A line
@@ -26,13 +28,16 @@ public class ShaderSource private constructor(
             return fromText(file, expandIncludes(file, text), defines)
         }
 
-        private val INCLUDE = Regex("^\\s*#include\\s+\"([A-Za-z0-9_.]+)\"\\s*$")
+        // java.util.regex, not kotlin.text.Regex: the app's dex then needs none of Kotlin's regex wrappers.
+        private val INCLUDE = Pattern.compile("^\\s*#include\\s+\"([A-Za-z0-9_.]+)\"\\s*$")
 
         /** [text] with each `#include "name"` line replaced by the resource's text (which may not include again). */
         private fun expandIncludes(file: String, text: String): String {
             if (!text.contains("#include")) return text
             return text.lines().joinToString("\n") { line ->
-                val name = INCLUDE.matchEntire(line)?.groupValues?.get(1) ?: return@joinToString line
+                val match = INCLUDE.matcher(line)
+                if (!match.matches()) return@joinToString line
+                val name = match.group(1)
                 val included = ShaderSource::class.java.getResourceAsStream(RESOURCE_DIR + name)
                     ?.use { it.readBytes().toString(Charsets.UTF_8) }
                     ?: throw ShaderBuildException("$file includes $RESOURCE_DIR$name, missing from the classpath")

@@ -38,7 +38,7 @@ public object FormulaText {
     }
 
     /** What the options change, as symbols: α for Blinn-Phong; per vertex, the corners P₁..P₃ blended by weight. */
-    private fun options(formula: LightingFormula): List<String> = buildList {
+    private fun options(formula: LightingFormula): List<String> = ArrayList<String>().apply {
         if (formula.lights > 1) add("j = 1…${formula.lights}")
         if (formula.reflection == ReflectionModel.BLINN_PHONG) add("cosα = N·H, H = (L + V)/|L + V|")
         if (formula.shading == ShadingRate.PER_VERTEX) add("Cres(P) = w₁·Cres(P₁) + w₂·Cres(P₂) + w₃·Cres(P₃)")

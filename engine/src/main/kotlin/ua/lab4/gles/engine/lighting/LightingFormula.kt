@@ -57,13 +57,13 @@ public data class LightingFormula(
          * ambient follows the light; Cp when the surface colour replaces the objects' own.
          */
         public fun of(c: LightingControls, lights: Int = 1): LightingFormula {
-            val terms = buildList {
+            val terms = ArrayList<FormulaTerm>().apply {
                 if (c.ambientOn) add(FormulaTerm(TermKind.AMBIENT, c.ka))
                 if (c.diffuseOn) add(FormulaTerm(TermKind.DIFFUSE, c.kd))
                 if (c.specularOn) add(FormulaTerm(TermKind.SPECULAR, c.ks, c.shininess))
             }
             val dimmed = c.attenuationOn && c.kq > 0f && terms.isNotEmpty()
-            val definitions = buildList {
+            val definitions = ArrayList<FormulaDefinition>().apply {
                 if (dimmed) add(FormulaDefinition.Attenuation(c.kq))
                 if (c.intensity != 1f || c.lightColor != LightingControls.WHITE) {
                     add(FormulaDefinition.Light(c.intensity, c.lightColor))

@@ -40,7 +40,7 @@ public data class LightingVariant(
             ).joinToString("+")
 
     /** The `#define` names for the lit shaders; [highPrecision] adds HIGHP (everything highp: the tests). */
-    public fun defines(highPrecision: Boolean): List<String> = buildList {
+    public fun defines(highPrecision: Boolean): List<String> = ArrayList<String>().apply {
         if (diffuse) add("USE_DIFFUSE")
         if (specular) add("USE_SPECULAR")
         if (attenuated) add("USE_ATTENUATION")

@@ -7,7 +7,7 @@ package ua.lab4.gles.engine.scene
  * (a Float of seconds froze most frames after ~3 days). [nanoTime] is a monotonic source in nanoseconds.
  * Thread-safe: the UI thread pauses and resumes it, the GL thread reads it.
  */
-public class AnimationClock(private val nanoTime: () -> Long = System::nanoTime) {
+public class AnimationClock(private val nanoTime: () -> Long = { System.nanoTime() }) {
     private var accumulatedNanos = 0L
     private var resumedAt: Long? = null
 

@@ -173,7 +173,7 @@ public class LightingLab {
      */
     public fun addLight(): Boolean {
         endGestures()
-        return (scene as? LitByDraggedLight)?.addLight(matrices::graspable) == true
+        return (scene as? LitByDraggedLight)?.addLight { matrices.graspable(it) } == true
     }
 
     /**
