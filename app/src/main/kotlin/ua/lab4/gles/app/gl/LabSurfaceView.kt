@@ -41,6 +41,7 @@ class LabSurfaceView(
 
     private val snapshots = GlSnapshots(engine.lab) { queueEvent(it) }
     private val reports = LabReports(engine.lab, events) { post(it) }
+    private val touch = TouchFeed(engine.lab, reports, { queueEvent(it) }) { requestRender() }
     private val frameRate = FrameRateWish()
 
     /** How many snapshots the GL thread has taken (one per save or pause, never per touch): for the tests. */
@@ -103,35 +104,15 @@ class LabSurfaceView(
         }
     }
 
-    override fun adjust(y: Float, down: Boolean, starts: Boolean) {
-        // The engine adjusts (height, pitch) for a one-pointer gesture that starts in its edge strip (GestureRouter):
-        // the control's samples are given there, at the view's right edge.
-        val x = (width - 1).coerceAtLeast(0).toFloat()
-        queueEvent {
-            val changed = engine.lab.touch(x, y, if (down) 1 else 0, newGesture = starts)
-            if (!down) reports.publish()
-            if (changed) requestRender()
-        }
-    }
+    // The engine adjusts (height, pitch) for a one-pointer gesture that starts in its edge strip (GestureRouter):
+    // the height control's samples and the nudges are given there, at the view's right edge.
+    override fun adjust(y: Float, down: Boolean, starts: Boolean) = touch.adjust(rightEdge(), y, down, starts)
 
-    override fun nudge(steps: Float) {
-        if (!steps.isFinite() || steps == 0f) return
-        val x = (width - 1).coerceAtLeast(0).toFloat()
-        val from = height / 2f
-        val to = from - steps * height * NUDGE_SHARE
-        onGl {
-            val lab = engine.lab
-            lab.touch(x, from, 1, newGesture = true)
-            lab.touch(x, to, 1)
-            lab.touch(x, to, 0)
-            reports.publish()
-        }
-    }
+    override fun nudge(steps: Float) = touch.nudge(rightEdge(), height, steps)
 
-    override fun cancelGesture() = onGl {
-        engine.lab.cancelGesture()
-        reports.publish()
-    }
+    override fun cancelGesture() = touch.cancel()
+
+    private fun rightEdge(): Float = (width - 1).coerceAtLeast(0).toFloat()
 
     /** The lab's state now, taken on the GL thread; the last paused one when that thread does not answer in time. */
     fun snapshot(): LabSnapshot = snapshots.snapshot()
@@ -168,12 +149,12 @@ class LabSurfaceView(
             MotionEvent.ACTION_DOWN,
             MotionEvent.ACTION_MOVE,
             MotionEvent.ACTION_POINTER_DOWN,
-            MotionEvent.ACTION_POINTER_UP -> send(TouchSample.of(event))
+            MotionEvent.ACTION_POINTER_UP -> touch.send(TouchSample.of(event))
 
             MotionEvent.ACTION_CANCEL -> cancelGesture()
 
             MotionEvent.ACTION_UP -> {
-                send(TouchSample.of(event))
+                touch.send(TouchSample.of(event))
                 performClick()
             }
 
@@ -199,12 +180,6 @@ class LabSurfaceView(
         if (engine.lab.cover(right, bottom)) requestRender()
     }
 
-    private fun send(sample: TouchSample) = queueEvent {
-        val changed = engine.lab.touch(sample.x, sample.y, sample.pointerCount, newGesture = sample.starts)
-        if (sample.pointerCount == 0) reports.publish()
-        if (changed) requestRender()
-    }
-
     override fun performClick(): Boolean = super.performClick()
 
     override fun surfaceChanged(holder: SurfaceHolder, format: Int, w: Int, h: Int) {
@@ -221,9 +196,6 @@ class LabSurfaceView(
     }
 
     private companion object {
-        /** One nudge step is this share of the view's height, dragged in the height control (a 20th). */
-        const val NUDGE_SHARE = 0.05f
-
         /** Nudge steps per wheel notch. */
         const val WHEEL_STEPS = 0.5f
     }

@@ -4,14 +4,12 @@ import org.joml.Matrix4fc
 import org.joml.Vector3f
 import org.joml.Vector3fc
 import ua.lab4.gles.engine.camera.CoveredEdges
-import ua.lab4.gles.engine.input.GestureRouter
-import ua.lab4.gles.engine.input.TouchInput
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
 
 /**
- * The app's state without GL: the four scenes, the current [mode], the view size and matrices, touch routing
- * (drag or adjust: [GestureRouter]; a mode switch ends every gesture).
+ * The app's state without GL: the four scenes, the current [mode], the view size and matrices ([LabView]), touch
+ * ([LabGestures]: drag or adjust; a mode switch ends every gesture).
  * Shared by both backends; the renderer draws [scene]. Not thread-safe: call on the GL thread only (Android:
  * through GLSurfaceView.queueEvent).
  */
@@ -34,12 +32,7 @@ public class LightingLab {
     public val height: Int get() = matrices.height
 
     private val matrices = LabView()
-    private val router = GestureRouter()
-    private val input = TouchInput()
-    private val picker = SurfacePicker()
-
-    /** Whether a gesture began ([Scene.beginGesture]) and has not ended, been cancelled or cut by a switch. */
-    private var gestureOpen = false
+    private val gestures = LabGestures(sceneArray, matrices)
 
     /**
      * The probe switch: while on, a one-pointer drag (not in the edge strip) places the current scene's vector probe
@@ -112,48 +105,21 @@ public class LightingLab {
      * gesture ([cancelGesture] can undo it); a sample of 0 pointers (UP) ends it and keeps what it did. Returns true
      * when something changed.
      */
-    public fun touch(x: Float, y: Float, pointerCount: Int, newGesture: Boolean = false): Boolean {
-        if (newGesture) endGestures()
-        if (pointerCount <= 0) {
-            gestureOpen = false
-        } else if (!gestureOpen) {
-            scene.beginGesture()
-            gestureOpen = true
-        }
-        input.set(x, y, pointerCount, router.adjusts(x, y, pointerCount, width, height), width, height)
-        if (probing && !input.adjusts && pointerCount >= 1) {
-            // The scene's drag tracker does not see this sample: end its gesture so that the finger count it
-            // knows cannot be stale when adjusting resumes (2 -> 1 -> 2 fingers would otherwise jump).
-            scene.endGesture()
-            return probeAt(x, y)
-        }
-        val changed = scene.touch(input, matrices.viewProjection)
-        if (changed) refreshView()
-        return changed
-    }
+    public fun touch(x: Float, y: Float, pointerCount: Int, newGesture: Boolean = false): Boolean =
+        gestures.touch(scene, x, y, pointerCount, newGesture, probing).also { if (it) refreshView() }
 
     /**
      * Places the current scene's probe on the surface under ([x], [y]) (pixels, origin top-left; a pixel's centre is
      * +0.5); false, the probe unchanged, when nothing is there.
      */
-    public fun probeAt(x: Float, y: Float): Boolean =
-        picker.pick(scene, matrices.viewProjection, x, y, width, height)
+    public fun probeAt(x: Float, y: Float): Boolean = gestures.probeAt(scene, x, y)
 
     /**
      * The gesture was cancelled (Android's ACTION_CANCEL: the system took the touch, e.g. a back swipe; the
      * desktop's window lost focus mid-drag): the light, the camera and the probe go back to where the gesture
      * started, and it ends. Returns true when a gesture was open (then the view may have changed back).
      */
-    public fun cancelGesture(): Boolean {
-        val open = gestureOpen
-        if (open) {
-            scene.cancelGesture()
-            scene.frame(width, height, covered)
-        }
-        endGestures()
-        refreshView()
-        return open
-    }
+    public fun cancelGesture(): Boolean = gestures.cancel(scene).also { refreshView() }
 
     /**
      * Moves [mode]'s light [index] (0: light 1) to ([x], [y], [z]) as a drag would (kept in its box), ending any
@@ -213,11 +179,7 @@ public class LightingLab {
     public fun applyPreset(preset: LightingPreset): Boolean =
         setControls(preset.applyTo(scene.controls, scene.defaultControls))
 
-    private fun endGestures() {
-        gestureOpen = false
-        router.reset()
-        for (i in sceneArray.indices) sceneArray[i].endGesture()
-    }
+    private fun endGestures() = gestures.endAll()
 
     /** Brings the current scene to [timeSeconds] and refreshes the matrices. */
     public fun update(timeSeconds: Double) {
