@@ -3,12 +3,8 @@ package ua.lab4.gles.app.screens
 import android.graphics.Bitmap
 import android.graphics.Canvas
 import android.graphics.Color
-import android.graphics.Insets
-import android.graphics.Paint
 import android.graphics.Rect
-import android.graphics.RectF
 import android.view.View
-import android.view.WindowInsets
 import java.io.File
 import org.robolectric.Robolectric
 import org.robolectric.Shadows.shadowOf
@@ -22,9 +18,8 @@ import ua.lab4.gles.engine.scene.ScreenRecord
 /**
  * One phone screen drawn by the real framework (Robolectric's native graphics): MainActivity in [mode], laid out with
  * the system bars' insets dispatched as Android 15+ does for an edge-to-edge app, the decor view drawn into a Bitmap,
- * then the bars painted over it the way the system draws them: a transparent status bar (light icons, drawn as a clock
- * and a battery) over the app's toolbar, and with 3-button navigation a translucent dark scrim behind the buttons, or
- * with [gestureNavigation] the thin gesture bar and its back-gesture zones. The GL view cannot draw here (no surface):
+ * then the bars ([SystemBars]: 3-button navigation, or [gestureNavigation]) painted over it the way the system draws
+ * them. The GL view cannot draw here (no surface):
  * it is made transparent, so its rectangle ([glRect]) stays see-through for the engine's frame (ComposeScreensMain puts
  * it underneath). Call on the test (UI) thread of a Robolectric test with the device qualifiers already set.
  */
@@ -80,26 +75,14 @@ class PhoneScreen(
     fun draw(onActivity: (MainActivity) -> Unit = {}): PhoneScreen {
         val controller = Robolectric.buildActivity(MainActivity::class.java).setup()
         activity = controller.get()
-        val density = activity.resources.displayMetrics.density
-        statusBar = (STATUS_DP * density).toInt()
-        navigationBar = ((if (gestureNavigation) GESTURE_BAR_DP else NAVIGATION_DP) * density).toInt()
-        backZone = if (gestureNavigation) (BACK_ZONE_DP * density).toInt() else 0
+        val bars = SystemBars(activity.resources.displayMetrics.density, landscape, gestureNavigation)
+        statusBar = bars.statusBar
+        navigationBar = bars.navigationBar
+        backZone = bars.backZone
         ModeUi.of(mode).let { shadowOf(activity).clickMenuItem(it.menuId) }
         onActivity(activity)
         val decor = activity.window.decorView
-        val navigation = if (navigationRight) Insets.of(0, 0, navigationBar, 0) else Insets.of(0, 0, 0, navigationBar)
-        val gestures = if (gestureNavigation) {
-            Insets.of(backZone, statusBar, backZone, navigationBar)
-        } else {
-            navigation
-        }
-        decor.dispatchApplyWindowInsets(
-            WindowInsets.Builder()
-                .setInsets(WindowInsets.Type.statusBars(), Insets.of(0, statusBar, 0, 0))
-                .setInsets(WindowInsets.Type.navigationBars(), navigation)
-                .setInsets(WindowInsets.Type.systemGestures(), gestures)
-                .build()
-        )
+        decor.dispatchApplyWindowInsets(bars.insets())
         val gl = activity.glView!!
         gl.alpha = 0f
         decor.background = null
@@ -128,7 +111,7 @@ class PhoneScreen(
         bitmap = Bitmap.createBitmap(decor.width, decor.height, Bitmap.Config.ARGB_8888)
         val canvas = Canvas(bitmap)
         decor.draw(canvas)
-        paintSystemBars(canvas, decor.width, decor.height, density)
+        bars.paint(canvas, decor.width, decor.height)
         return this
     }
 
@@ -171,43 +154,6 @@ class PhoneScreen(
         shadowOf(android.os.Looper.getMainLooper()).idleFor(java.time.Duration.ofMillis(READOUT_WAIT_MS))
     }
 
-    private fun paintSystemBars(canvas: Canvas, width: Int, height: Int, density: Float) {
-        val icons = Paint(Paint.ANTI_ALIAS_FLAG).apply {
-            color = Color.WHITE
-            textSize = 14f * density
-        }
-        canvas.drawText("12:00", 16f * density, statusBar * 0.7f, icons)
-        canvas.drawRect(width - 34f * density, statusBar * 0.3f, width - 16f * density, statusBar * 0.7f, icons)
-        val scrim = Paint().apply { color = NAV_SCRIM }
-        if (gestureNavigation) { // a transparent bar with the home handle
-            val handle = RectF(
-                width / 2f - 54f * density,
-                height - navigationBar / 2f - 2f * density,
-                width / 2f + 54f * density,
-                height - navigationBar / 2f + 2f * density
-            )
-            canvas.drawRoundRect(handle, 2f * density, 2f * density, icons)
-            return
-        }
-        val bar = if (landscape) {
-            Rect(width - navigationBar, 0, width, height)
-        } else {
-            Rect(0, height - navigationBar, width, height)
-        }
-        canvas.drawRect(bar, scrim)
-        icons.textAlign = Paint.Align.CENTER
-        icons.textSize = 20f * density
-        for ((i, glyph) in listOf("\u25C1", "\u25CB", "\u25A1").withIndex()) {
-            val f = (i + 1) / 4f
-            val (x, y) = if (landscape) {
-                bar.exactCenterX() to bar.top + bar.height() * (1 - f)
-            } else {
-                bar.left + bar.width() * f to bar.exactCenterY()
-            }
-            canvas.drawText(glyph, x, y + icons.textSize / 3f, icons)
-        }
-    }
-
     /** Writes `<stem>.ui.png` (the UI with a see-through GL rectangle) and `<stem>.json` into [dir]. */
     fun save(dir: File, stem: String, language: String) {
         dir.mkdirs()
@@ -228,7 +174,7 @@ class PhoneScreen(
             statusBarInset = statusBar,
             navigationBarInset = navigationBar,
             navigationRight = navigationRight,
-            systemBars = if (gestureNavigation) GESTURE_BARS else BUTTON_BARS,
+            systemBars = SystemBars(density, landscape, gestureNavigation).description,
             glRect = box(glRect),
             hintRect = box(hintRect),
             toolbarRect = box(toolbarRect),
@@ -245,16 +191,6 @@ class PhoneScreen(
         /** The standard phone the screens are drawn for, portrait, in dp (a Pixel-sized 411 × 914). */
         const val PHONE_WIDTH_DP = 411
         const val PHONE_HEIGHT_DP = 914
-
-        const val STATUS_DP = 24f
-        const val NAVIGATION_DP = 48f
-        const val GESTURE_BAR_DP = 24f
-        const val BACK_ZONE_DP = 32f
-        const val NAV_SCRIM = 0x99000000.toInt()
-        const val BUTTON_BARS =
-            "status bar transparent over the app's toolbar; 3-button navigation bar with a translucent dark scrim"
-        const val GESTURE_BARS =
-            "status bar transparent over the app's toolbar; gesture navigation (handle, back zones at the sides)"
 
         /** The Pyramid is shown at this time (seconds), as in docs/shots. */
         const val PYRAMID_TIME = 0.2
