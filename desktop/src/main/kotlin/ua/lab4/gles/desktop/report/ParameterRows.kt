@@ -1,6 +1,7 @@
 package ua.lab4.gles.desktop.report
 
 import org.joml.Vector3d
+import org.joml.Vector3fc
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingModel
 import ua.lab4.gles.engine.lighting.PhongTerms
@@ -14,7 +15,8 @@ import ua.lab4.gles.engine.scene.Scene
  * with); under the student's screenshots without a JSON only what the picture cannot contradict, the mode's
  * coefficients (the light «not recorded»; Nine Cubes' is always at the camera); under the app's report shots
  * exactly what each shot's JSON records: the coefficients, the light (every light, numbered, when there are
- * several), and F(D) at the point on the floor (y = 0) under light 1, D its height. One row per distinct state, the shots' names first when they differ.
+ * several), and F(D) at the point on the floor (y = 0) under the light, D its height (with several lights each
+ * light's, in order: «F(D₁) = …; F(D₂) = …»). One row per distinct state, the shots' names first when they differ.
  * Numbers: two decimals in the language's notation, «–» for what the mode does not use.
  */
 object ParameterRows {
@@ -66,22 +68,40 @@ object ParameterRows {
         return places.singleOrNull() ?: places.withIndex().joinToString(", ") { (j, p) -> "${j + 1}: $p" }
     }
 
-    /** F(D) at the floor point under the light (the foot of its drop line), with D; «–» where nothing dims it. */
+    /**
+     * F(D) at the floor point under the light (the foot of its drop line), with D: «0,51 (D = 1,40)»; with several
+     * lights each one's, in order: «F(D₁) = 0,51 (D₁ = 1,40); F(D₂) = …». «–» where nothing dims it.
+     */
     private fun underLight(scene: Scene, mode: Mode, texts: ReportTexts): String {
         if (mode == Mode.NINE_CUBES || !scene.drawsLight || !scene.controls.attenuationOn) return DASH
-        val l = scene.light
-        val terms = LightingModel.evaluate(
+        val n = texts.language
+        val lights = scene.lights
+        val shares = (0 until lights.count).map { j -> underLight(scene, lights.position(j), lights.color(j)) }
+        shares.singleOrNull()?.let { return "${n.number(it.attenuation, 2)} (D = ${n.number(it.distance, 2)})" }
+        return shares.withIndex().joinToString("; ") { (j, t) ->
+            val i = SUBSCRIPTS[j + 1]
+            "F(D$i) = ${n.number(t.attenuation, 2)} (D$i = ${n.number(t.distance, 2)})"
+        }
+    }
+
+    /** The formula's quantities at the floor point under the light at [l] of C = [color] (its D and F(D)). */
+    private fun underLight(scene: Scene, l: Vector3fc, color: Vector3fc): PhongTerms {
+        val eye = scene.camera.eye
+        return LightingModel.evaluate(
             scene.lighting,
             Vector3d(l.x().toDouble(), 0.0, l.z().toDouble()),
             Vector3d(0.0, 1.0, 0.0),
             Vector3d(l.x().toDouble(), l.y().toDouble(), l.z().toDouble()),
-            Vector3d(scene.camera.eye.x().toDouble(), scene.camera.eye.y().toDouble(), scene.camera.eye.z().toDouble()),
+            color,
+            Vector3d(eye.x().toDouble(), eye.y().toDouble(), eye.z().toDouble()),
             scene.surfaceColorOf(0),
-            PhongTerms()
+            PhongTerms(),
+            withAmbient = true
         )
-        val n = texts.language
-        return "${n.number(terms.attenuation, 2)} (D = ${n.number(terms.distance, 2)})"
     }
+
+    /** The subscript digits ₀…₉: light 2's distance is «D₂» (lights numbered from 1, as in the light column). */
+    private const val SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 
     private const val DASH = "–"
 
