@@ -19,9 +19,12 @@ internal data class SwitchFigure(
 }
 
 /**
- * Every [BenchSwitch] in every mode it applies to, each on a fresh context (its surface-creation warm-up done):
- * [BenchRequest.frames] steady frames of the mode's defaults (median), the switch, its first frame, then as many
- * steady frames (median), the GL calls of one steady frame after it (a counting context) and its bytes per frame.
+ * Every [BenchSwitch] in every mode it applies to, [FIRST_RUNS] times, each on a fresh context (its
+ * surface-creation warm-up done): [BenchRequest.frames] untimed frames (a fresh llvmpipe context's first few dozen
+ * frames are slower, which would make the frame after the switch look slower for no reason of its own), as many
+ * timed steady frames of the mode's defaults, the switch, its first frame, then as many steady frames; the medians
+ * over all runs (one first frame is one sample, and llvmpipe on a busy machine varies by half a millisecond from
+ * frame to frame), the GL calls of one steady frame after it (a counting context) and its bytes per frame.
  * glFinish after every frame.
  */
 internal fun switchFigures(o: BenchRequest): Map<Mode, Map<BenchSwitch, SwitchFigure>> =
@@ -38,21 +41,44 @@ private fun figure(o: BenchRequest, mode: Mode, switch: BenchSwitch): SwitchFigu
         r.draw(mode, 0.5f + 3 / 60f)
         r.counter.calls
     }
-    return HeadlessRenderer(o.width, o.height, checked = false).use { r ->
+    val runs = List(FIRST_RUNS) { timedRun(o, mode, switch) }
+    val bytes = HeadlessRenderer(o.width, o.height, checked = false).use { r ->
+        r.draw(mode, 0f)
+        check(switch.prepare(r.lab) && switch.flip(r.lab)) { "bench: $switch changed nothing in $mode" }
+        FrameAllocation.bytesPerFrame(o.frames) { r.draw(mode, 4f + it / 60f).also { GLES30.glFinish() } }
+    }
+    return SwitchFigure(
+        calls,
+        bytes,
+        median(runs.flatMap { it.before.asList() }.toDoubleArray()),
+        median(runs.flatMap { it.after.asList() }.toDoubleArray()),
+        median(runs.map { it.first }.toDoubleArray())
+    )
+}
+
+/** Fresh contexts a switch is timed on: its first frame is the median of as many samples. */
+internal const val FIRST_RUNS = 3
+
+/** One fresh context's frames: steady before the switch, the first after it, steady after it. */
+private class TimedRun(val before: DoubleArray, val first: Double, val after: DoubleArray)
+
+private fun timedRun(o: BenchRequest, mode: Mode, switch: BenchSwitch): TimedRun =
+    HeadlessRenderer(o.width, o.height, checked = false).use { r ->
         r.draw(mode, 0f)
         check(switch.prepare(r.lab)) { "bench: cannot prepare $switch in $mode" }
-        val before = DoubleArray(o.frames) { f -> timed { r.draw(mode, f / 60f) } }
+        repeat(o.frames) { f -> r.draw(mode, f / 60f) }
+        val before = DoubleArray(o.frames) { f -> timed { r.draw(mode, 1f + f / 60f) } }
         check(switch.flip(r.lab)) { "bench: $switch changed nothing in $mode" }
         val first = timed { r.draw(mode, 2f) }
-        val after = DoubleArray(o.frames) { f -> timed { r.draw(mode, 2f + (f + 1) / 60f) } }
-        val bytes = FrameAllocation.bytesPerFrame(o.frames) { r.draw(mode, 4f + it / 60f).also { GLES30.glFinish() } }
-        SwitchFigure(calls, bytes, median(before), median(after), first)
+        TimedRun(before, first, DoubleArray(o.frames) { f -> timed { r.draw(mode, 2f + (f + 1) / 60f) } })
     }
-}
 
 /** The switches' table, after the modes' one. */
 internal fun printSwitches(figures: Map<Mode, Map<BenchSwitch, SwitchFigure>>) {
-    println("# the first frame after each switch, and the steady frame before (default) and after it")
+    println(
+        "# the first frame after each switch (median of $FIRST_RUNS fresh contexts), and the steady frame before " +
+            "(default) and after it"
+    )
     println(
         "%-11s %-21s %6s %7s %10s %9s %8s %7s".format(
             Locale.ROOT, "mode", "switch", "calls", "B/frame", "default ms", "after ms", "first ms", "first x"

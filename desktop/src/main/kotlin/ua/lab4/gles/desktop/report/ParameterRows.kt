@@ -80,7 +80,8 @@ object ParameterRows {
         shares.singleOrNull()?.let { return "${n.number(it.attenuation, 2)} (D = ${n.number(it.distance, 2)})" }
         return shares.withIndex().joinToString("; ") { (j, t) ->
             val i = SUBSCRIPTS[j + 1]
-            "F(D$i) = ${n.number(t.attenuation, 2)} (D$i = ${n.number(t.distance, 2)})"
+            // No-break spaces around «=»: a narrow cell breaks between the lights or before «(», never inside «D₁ = …».
+            "F(D$i)$NBSP=$NBSP${n.number(t.attenuation, 2)} (D$i$NBSP=$NBSP${n.number(t.distance, 2)})"
         }
     }
 
@@ -104,6 +105,7 @@ object ParameterRows {
     private const val SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
 
     private const val DASH = "–"
+    private const val NBSP = '\u00A0'
 
     /** Relative column widths: six number columns, the light's place as wide as four, F(D) with D as three. */
     private val NUMBERS = List(6) { 1 }

@@ -50,10 +50,8 @@ object SourceSelection {
             "Обробка дотиків (ACTION_DOWN, ACTION_MOVE) і політ камери",
             "Touch handling (ACTION_DOWN, ACTION_MOVE) and the flight",
             listOf(
-                Excerpt(
-                    "$APP/gl/LabSurfaceView.kt",
-                    listOf("override fun onTouchEvent", "override fun cancelGesture", "private fun send")
-                ),
+                Excerpt("$APP/gl/LabSurfaceView.kt", listOf("override fun onTouchEvent")),
+                Excerpt("$APP/gl/TouchFeed.kt", listOf("fun send", "fun cancel")),
                 Excerpt("$ENGINE/input/LightDragController.kt"),
                 Excerpt("$ENGINE/input/FlightController.kt")
             )

@@ -67,7 +67,12 @@ class ShotJsonTableTest {
         assertEquals("F(D₁) = 0,41 (D₁ = 1,20); F(D₂) = 0,50 (D₂ = 1,00)", under, "the rule itself")
         val lights = "1: (0,50; 1,20; -0,30), 2: (-0,80; 1,00; 0,40)"
         val expected = listOf("0,25", "0,70", "–", "–", "1,00", "1,00", lights)
-        assertEquals(listOf(expected + under), table.rows)
+        assertEquals(listOf(expected + under), table.rows.map { row -> row.map { it.replace('\u00A0', ' ') } })
+        val cell = table.rows.single().last()
+        assertFalse(
+            cell.contains(" =") || cell.contains("= "),
+            "a narrow cell may break between lights, not at «=»: $cell"
+        )
         val scene = facts.specs.single()!!.lab().scene
         assertEquals(2, scene.lightCount)
         assertEquals(1.5f, scene.lightIntensity(1))
@@ -78,7 +83,7 @@ class ShotJsonTableTest {
         val (facts, table) = diffuse("two-lights", ReportLanguage.EN)
         assertTrue(facts.fromApp)
         val under = "F(D₁) = ${f(1.0, 1.2, '.')} (D₁ = 1.20); F(D₂) = ${f(1.0, 1.0, '.')} (D₂ = 1.00)"
-        assertEquals(under, table.rows.single().last())
+        assertEquals(under, table.rows.single().last().replace('\u00A0', ' '))
         assertEquals("1: (0.50; 1.20; -0.30), 2: (-0.80; 1.00; 0.40)", table.rows.single()[6])
     }
 
