@@ -14,14 +14,11 @@
   static boolean SIN_LOOKUP return false;
   static boolean USE_MATH_FMA return false;
 }
-# Kotlin's null checks on parameters and platform values: Android never passes null where the code says non-null,
-# and a null would still fail at its first use.
+# Kotlin's checks that a parameter or a platform (Java) value is not null: Android never passes null where the code
+# says non-null, and a null would still fail at its first use. `!!` (Intrinsics.checkNotNull) keeps failing at once.
 -assumenosideeffects class kotlin.jvm.internal.Intrinsics {
-  public static void checkNotNull(...);
   public static void checkNotNullParameter(...);
+  public static void checkParameterIsNotNull(...);
   public static void checkNotNullExpressionValue(...);
   public static void checkExpressionValueIsNotNull(...);
-  public static void checkParameterIsNotNull(...);
-  public static void checkReturnedValueIsNotNull(...);
-  public static void checkFieldIsNotNull(...);
 }

@@ -55,7 +55,7 @@ internal class GpuResources(
             meshes = scenes.mapValues { (_, scene) -> scene.objects.map { Mesh(gl, it.vertices).also(built::add) } }
         } catch (e: RuntimeException) {
             programs.values.forEach { it.close() }
-            built.asReversed().forEach { it.close() }
+            for (i in built.indices.reversed()) built[i].close()
             throw e
         }
     }
