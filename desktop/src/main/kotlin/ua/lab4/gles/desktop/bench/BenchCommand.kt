@@ -21,7 +21,10 @@ import ua.lab4.gles.desktop.gl.HeadlessRenderer.Companion.PHONE_WIDTH
         "B/probe with the vector probe shown), steady ms (median, min, max), the first frame on a fresh context",
         "(MESA_SHADER_CACHE_DISABLE=true, as ./lab4 bench sets it: a cold cache) and the first after a mode switch,",
         "the frame against a full-screen pass of the same shader (fill x), and all-highp against the shipped shaders",
-        "interleaved frame by frame in one context (highp x). Prints the table and writes FILE.",
+        "interleaved frame by frame in one context (highp x). Then each workbench switch per mode (a light added,",
+        "Blinn-Phong, per vertex, ambient outside F(D), probe off): GL calls and B/frame after it, the steady frame",
+        "before and after it, and the first frame after it (the median of 3 fresh contexts, each switched after N",
+        "untimed frames). Prints the tables and writes FILE.",
         ""
     ]
 )
