@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Lab4_GLES: the Maven reactor that builds and tests everything on this machine.
      Library versions live here as properties AND in gradle/libs.versions.toml (for Android Studio);
-     tools/build-check (BuildConsistencyTest) fails when the two disagree. -->
+     tools/build-check (BuildVersionsTest) fails when the two disagree. -->
 <project xmlns="http://maven.apache.org/POM/4.0.0"
          xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
          xsi:schemaLocation="http://maven.apache.org/POM/4.0.0 https://maven.apache.org/xsd/maven-4.0.0.xsd">

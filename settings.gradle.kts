@@ -1,5 +1,5 @@
 // Android Studio / Gradle entry point. Not exercised by CI here (no Gradle, no Google Maven on this machine):
-// the Maven reactor (pom.xml) builds the same modules; tools/build-check (BuildConsistencyTest, Maven only) keeps
+// the Maven reactor (pom.xml) builds the same modules; tools/build-check (BuildModulesTest, Maven only) keeps
 // both in step.
 pluginManagement {
     repositories {

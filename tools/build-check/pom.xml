@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- build-check (Maven only, tests only): the Gradle files that Android Studio runs and this machine cannot
      (no Gradle, no Google Maven here) must say what the Maven reactor builds: modules, source folders, SDK levels,
-     library versions and each module's libraries. BuildConsistencyTest fails naming what differs. Runs on any
+     library versions and each module's libraries. The Build*Test classes fail naming what differs. Runs on any
      Java 17+, without Android. -->
 <project xmlns="http://maven.apache.org/POM/4.0.0"
          xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
