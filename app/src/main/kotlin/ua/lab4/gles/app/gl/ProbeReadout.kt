@@ -5,9 +5,9 @@ import ua.lab4.gles.engine.lighting.ProbeReading
 /**
  * Hands the vector probe's numbers from the GL thread to the UI thread without allocating per frame, at most once per
  * [intervalNanos] (10 times a second by default): the GL thread [publish]es after each frame into one shared
- * [ProbeReading] (every light's terms and their sum, under a lock) and, when they changed and no earlier request is still waiting, asks [onChanged] to
- * read them after the given delay (milliseconds: what is left of the interval since the last [read]). The UI always
- * reads the newest numbers. [onChanged] is called on the GL thread; it should post to the UI thread with that delay.
+ * [ProbeReading] (every light's terms and their sum, under a lock) and, when they changed and no earlier request is
+ * still waiting, asks [onChanged] to read them after the given delay (milliseconds: what is left of the interval
+ * since the last [read]). The UI always reads the newest numbers. [onChanged] is called on the GL thread; it should post to the UI thread with that delay.
  */
 class ProbeReadout(
     private val intervalNanos: Long = DEFAULT_INTERVAL_NANOS,

@@ -22,15 +22,9 @@ class ShotGlState(
         fun read(lab: LightingLab, snapshot: LabSnapshot, time: Double): ShotGlState {
             val probe = lab.scene.probe
             val xy = FloatArray(2)
-            val shown = probe.active &&
-                // its arrows are drawn, switch on or off
-                ScreenRay().project(
-                    lab.viewProjection,
-                    Vector3f(probe.worldPoint(lab.scene)),
-                    lab.width,
-                    lab.height,
-                    xy
-                )
+            // Its arrows are drawn (the switch on or off) where it is in front of the eye.
+            val point = if (probe.active) Vector3f(probe.worldPoint(lab.scene)) else null
+            val shown = point != null && ScreenRay().project(lab.viewProjection, point, lab.width, lab.height, xy)
             return ShotGlState(snapshot, lab.covered, if (shown) xy[0].toInt() to xy[1].toInt() else null, time)
         }
     }

@@ -22,11 +22,8 @@ class TouchFeed(
     }
 
     /** One sample of the height control at [y], given at the right edge [x]: down or lifted, [starts] a gesture. */
-    fun adjust(x: Float, y: Float, down: Boolean, starts: Boolean) = queue {
-        val changed = lab.touch(x, y, if (down) 1 else 0, newGesture = starts)
-        if (!down) reports.publish()
-        if (changed) requestRender()
-    }
+    fun adjust(x: Float, y: Float, down: Boolean, starts: Boolean) =
+        send(TouchSample(x, y, if (down) 1 else 0, starts))
 
     /** [steps] nudges (up is positive) as one short drag at the right edge [x] of a view [height] pixels high. */
     fun nudge(x: Float, height: Int, steps: Float) {

@@ -166,16 +166,13 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         if (showing) return
         val l = checkNotNull(lights) { "the workbench panel reported a light before show() gave it lights" }
         val j = l.selected
-        if (j ==
-            0
-        ) {
-            return change { c -> c.copy(lightColor = hue ?: c.lightColor, intensity = intensity ?: c.intensity) }
+        if (j == 0) {
+            change { c -> c.copy(lightColor = hue ?: c.lightColor, intensity = intensity ?: c.intensity) }
+            return
         }
         val next = l.withLight(j, hue ?: l.hue(j), intensity ?: l.intensity(j))
         lights = next
-        showing = true
-        showSwitchesAndColors(checkNotNull(current))
-        showing = false
+        showQuietly(checkNotNull(current))
         listener.onLightColor(j, next.hue(j), next.intensity(j))
     }
 
@@ -188,10 +185,15 @@ class WorkbenchPanel(context: Context, private val listener: Listener) : ScrollV
         val c = checkNotNull(current) { "the workbench panel reported a change before show() gave it controls" }
         val next = edit(c)
         current = next
-        showing = true // the switches follow a slider, the rings a swatch, without reporting back
-        showSwitchesAndColors(next)
-        showing = false
+        showQuietly(next) // the switches follow a slider, the rings a swatch, without reporting back
         listener.onControls(next)
+    }
+
+    /** [showSwitchesAndColors] for [c] without reporting anything back. */
+    private fun showQuietly(c: LightingControls) {
+        showing = true
+        showSwitchesAndColors(c)
+        showing = false
     }
 
     private fun checkBox(text: Int, edit: (LightingControls, Boolean) -> LightingControls) = CheckBox(context).apply {

@@ -59,14 +59,12 @@ object LightKeys {
             s.lightHue(j)
         }
         val by = when (key) {
-            GLFW_KEY_Y -> I_STEP
-            GLFW_KEY_H -> -I_STEP
+            GLFW_KEY_Y -> WorkbenchKeys.I_STEP
+            GLFW_KEY_H -> -WorkbenchKeys.I_STEP
             else -> 0f
         }
-        val i = Coefficient.INTENSITY.clamp(Math.round((s.lightIntensity(j) + by) * 100f) / 100f)
+        val i = WorkbenchKeys.stepped(Coefficient.INTENSITY, s.lightIntensity(j), by)
         lab.setLightColor(j, hue, i)
         return "light ${j + 1}: colour (${hue.x()}, ${hue.y()}, ${hue.z()}), I $i"
     }
-
-    private const val I_STEP = 0.1f
 }

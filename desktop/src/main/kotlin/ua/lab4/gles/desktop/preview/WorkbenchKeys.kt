@@ -103,8 +103,11 @@ object WorkbenchKeys {
         (GLFW_KEY_5..GLFW_KEY_9).toSet() + GLFW_KEY_P + GLFW_KEY_BACKSPACE + controlEdits.keys + LightKeys.keys
 
     /** [c] with [k] moved [by] (rounded to 0.01, stopped at its range); the engine's rule switches its term on. */
-    private fun step(c: LightingControls, k: Coefficient, by: Float) =
-        k.set(c, k.clamp(Math.round((k.of(c) + by) * 100f) / 100f))
+    private fun step(c: LightingControls, k: Coefficient, by: Float) = k.set(c, stepped(k, k.of(c), by))
+
+    /** [value] of [k] moved [by] a key press: rounded to 0.01, stopped at its range (also [LightKeys]' I). */
+    internal fun stepped(k: Coefficient, value: Float, by: Float): Float =
+        k.clamp(Math.round((value + by) * 100f) / 100f)
 
     /** The other of a two-way choice. */
     private fun <E> other(e: E, entries: List<E>): E = entries[(entries.indexOf(e) + 1) % entries.size]
@@ -121,6 +124,6 @@ object WorkbenchKeys {
     }
 
     private const val K_STEP = 0.05f
-    private const val I_STEP = 0.1f
+    internal const val I_STEP = 0.1f
     private const val P_FACTOR = 1.25f
 }

@@ -40,7 +40,7 @@ public class LightDragController(
     /** The light before this sample, to tell whether it moved. */
     private val before = Vector3f()
 
-    private val positions = arrayOf(light, Vector3f(), Vector3f(), Vector3f())
+    private val positions = Array(LightingVariant.MAX_LIGHTS) { if (it == 0) light else Vector3f() }
     private val onScreen = FloatArray(2)
 
     /** How many lights there are (the first [count] of [position]). */
@@ -52,7 +52,6 @@ public class LightDragController(
         private set
 
     init {
-        check(positions.size == LightingVariant.MAX_LIGHTS)
         box.clamp(light)
     }
 

@@ -37,16 +37,18 @@ public data class LightingControls(
     val ambientPlacement: AmbientPlacement = AmbientPlacement.INSIDE_F
 ) {
     init {
-        require(ka.inUnit() && kd.inUnit() && ks.inUnit()) { "Ka, Kd and Ks must be 0-1 (got $ka, $kd, $ks)" }
+        require(isChannel(ka) && isChannel(kd) && isChannel(ks)) { "Ka, Kd and Ks must be 0-1 (got $ka, $kd, $ks)" }
         require(shininess.isFinite() && shininess in MIN_SHININESS..MAX_SHININESS) {
             "p must be $MIN_SHININESS-$MAX_SHININESS (got $shininess)"
         }
         require(kq.isFinite() && kq in 0f..MAX_KQ) { "kq must be 0-$MAX_KQ (got $kq)" }
-        require(intensity.isFinite() && intensity in 0f..MAX_INTENSITY) {
+        require(Coefficient.INTENSITY.accepts(intensity)) {
             "the intensity I must be 0-$MAX_INTENSITY (got $intensity)"
         }
-        require(lightColor.isColor()) { "the light colour's channels must be 0-1 (got $lightColor)" }
-        require(surfaceColor?.isColor() ?: true) { "the surface colour's channels must be 0-1 (got $surfaceColor)" }
+        require(isColor(lightColor)) { "the light colour's channels must be 0-1 (got $lightColor)" }
+        require(surfaceColor == null || isColor(surfaceColor)) {
+            "the surface colour's channels must be 0-1 (got $surfaceColor)"
+        }
     }
 
     /** Ka, Kd, Ks as they reach the shader: 0 for a term switched off. */
@@ -68,13 +70,9 @@ public data class LightingControls(
             it.diffuse == diffuseOn && it.specular == specularOn && it.attenuated == attenuationOn
         }
         val terms = exact ?: LightingVariant.FULL_PHONG_ATTENUATED
-        val variant =
-            terms.copy(
-                reflection = reflection,
-                shading = shading,
-                ambient = ambientPlacement,
-                lights = lights
-            ).normalized()
+        val variant = terms
+            .copy(reflection = reflection, shading = shading, ambient = ambientPlacement, lights = lights)
+            .normalized()
         val c = Vector3f(lightColor).mul(intensity)
         return Lighting(
             variant,
@@ -169,8 +167,12 @@ public data class LightingControls(
         private const val DORMANT_KS = 0.3f
         private const val DORMANT_SHININESS = 200f
 
-        private fun Float.inUnit() = isFinite() && this in 0f..1f
-        private fun Vector3fc.isColor() = x().inUnit() && y().inUnit() && z().inUnit()
+        /** Whether [x] is a colour channel the controls take: a number 0-1. */
+        public fun isChannel(x: Float): Boolean = x.isFinite() && x in 0f..1f
+
+        /** Whether every channel of [rgb] is 0-1: a light or surface colour the controls take. */
+        public fun isColor(rgb: Vector3fc): Boolean = isChannel(rgb.x()) && isChannel(rgb.y()) && isChannel(rgb.z())
+
         private fun Boolean.bit() = if (this) 1f else 0f
     }
 }

@@ -71,7 +71,8 @@ public data class LightingFormula(
                 if (c.ambientFollowsLight) add(FormulaDefinition.AmbientIsLight)
                 c.surfaceColor?.let { add(FormulaDefinition.Surface(it)) }
             }
-            val outside = c.ambientPlacement == AmbientPlacement.OUTSIDE_F || lights > 1
+            // Where the ambient term stands is the shader's choice: the variant's (several lights put it outside).
+            val outside = c.toLighting(lights).variant.ambient == AmbientPlacement.OUTSIDE_F
             val ambientOutside = dimmed && outside && terms.any { it.kind == TermKind.AMBIENT }
             val reflection = if (c.specularOn) c.reflection else ReflectionModel.PHONG
             return LightingFormula(terms, dimmed, definitions, ambientOutside, reflection, c.shading, lights)

@@ -81,11 +81,8 @@ public object LightingModel {
         for (j in 0 until count) {
             val p = lights.position(j)
             lightPosition.set(p.x().toDouble(), p.y().toDouble(), p.z().toDouble())
-            evaluate(
-                lighting, point, normal, lightPosition, lights.color(j), eye, surface, terms[j],
-                withAmbient =
-                    j == 0
-            )
+            val withAmbient = j == 0
+            evaluate(lighting, point, normal, lightPosition, lights.color(j), eye, surface, terms[j], withAmbient)
             color.add(terms[j].color)
         }
     }

@@ -149,8 +149,9 @@ public class LightingRenderer(
      * program for real now (drivers compile at first use) and no mode's first frame, nor the first after a switch,
      * stalls; with it each program one workbench switch away ([LightingVariant.neighbours]: Blinn-Phong, per vertex,
      * the ambient placement, a light added), so the first frame after such a switch does not stall either; then each
-     * light's marker program and one probe arrow, since no scene draws a probe here and the marker program with the depth test and
-     * culling off is a state of its own (on llvmpipe the first probed frame took 3-4 steady ones before). The scissor is switched off again on every path (an error here must not leave the frame 1×1).
+     * light's marker program and one probe arrow, since no scene draws a probe here and the marker program with the
+     * depth test and culling off is a state of its own (on llvmpipe the first probed frame took 3-4 steady ones
+     * before). The scissor is switched off again on every path (an error here must not leave the frame 1×1).
      * Surface creation (or a retry after a failure) only: it allocates.
      */
     private fun warmUp(resources: GpuResources) {
@@ -161,13 +162,7 @@ public class LightingRenderer(
             for (scene in lab.scenes.values) {
                 drawer.draw(resources, scene, scene.camera.viewMatrix(view), lab.projection, dropLinePixels)
                 for (v in scene.lighting.variant.neighbours()) {
-                    drawer.warmVariant(
-                        resources,
-                        scene,
-                        v,
-                        view,
-                        lab.projection
-                    )
+                    drawer.warmVariant(resources, scene, v, view, lab.projection)
                 }
             }
             drawer.warmMarkers(resources, view, lab.projection)

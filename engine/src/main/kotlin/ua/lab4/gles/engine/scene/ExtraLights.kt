@@ -6,6 +6,7 @@ import kotlin.math.sin
 import org.joml.Vector3f
 import org.joml.Vector3fc
 import ua.lab4.gles.engine.input.LightDragController
+import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingVariant
 
@@ -33,8 +34,8 @@ internal class ExtraLights {
 
     /** Light [j] gets [hue] and [i]; an out-of-range value is an IllegalArgumentException naming it. */
     fun set(j: Int, hue: Vector3fc, i: Float): Boolean {
-        require(hue.isColor()) { "light ${j + 1}'s colour channels must be 0-1 (got $hue)" }
-        require(i.isFinite() && i in 0f..LightingControls.MAX_INTENSITY) {
+        require(LightingControls.isColor(hue)) { "light ${j + 1}'s colour channels must be 0-1 (got $hue)" }
+        require(Coefficient.INTENSITY.accepts(i)) {
             "light ${j + 1}'s intensity must be 0-${LightingControls.MAX_INTENSITY} (got $i)"
         }
         if (hues[j] == hue && intensities[j] == i) return false
@@ -53,7 +54,7 @@ internal class ExtraLights {
     /** Whether [count] lights written by [write] from [from] on have hues and intensities in range. */
     fun readable(state: FloatArray, from: Int, count: Int): Boolean = (0 until count).all { k ->
         val at = from + k * FLOATS
-        (3..5).all { state[at + it] in 0f..1f } && state[at + 6] in 0f..LightingControls.MAX_INTENSITY
+        (3..5).all { LightingControls.isChannel(state[at + it]) } && Coefficient.INTENSITY.accepts(state[at + 6])
     }
 
     /** Light [j]'s hue and intensity from what [write] put at [at] (checked by [readable]). */
@@ -98,7 +99,5 @@ internal class ExtraLights {
             fun clearance(p: Vector3f) = (0 until drag.count).minOf { p.distanceSquared(drag.position(it)) }
             return into.set(choice.maxBy { clearance(it) })
         }
-
-        private fun Vector3fc.isColor() = listOf(x(), y(), z()).all { it.isFinite() && it in 0f..1f }
     }
 }
