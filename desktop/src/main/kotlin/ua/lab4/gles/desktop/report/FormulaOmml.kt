@@ -4,10 +4,10 @@ import org.joml.Vector3fc
 import ua.lab4.gles.engine.lighting.FormulaDefinition
 import ua.lab4.gles.engine.lighting.FormulaTerm
 import ua.lab4.gles.engine.lighting.FormulaText
+import ua.lab4.gles.engine.lighting.FormulaWriter
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingFormula
-import ua.lab4.gles.engine.lighting.ReflectionModel
-import ua.lab4.gles.engine.lighting.ShadingRate
+import ua.lab4.gles.engine.lighting.ModelOption
 import ua.lab4.gles.engine.lighting.TermKind
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
@@ -16,8 +16,8 @@ import ua.lab4.gles.engine.scene.Mode
  * The engine's [LightingFormula] as a Word equation (OMML), the report's rendering of the one model the app's hint
  * renders as text (FormulaText): C_res = F(D)·(K_a C_a C_p + K_d cos θ C C_p + K_s cos^p α C) (the ambient term
  * outside F(D) when the formula says so; with several lights K_a C_a C_p + Σ_j F(D_j)·(…), each light's symbols
- * indexed j), then F(D), C, C_a, C_p as the formula defines them and what its options change (j's range, Blinn-Phong's
- * cos α, the per-vertex blend), with the numbers in [ReportLanguage]'s notation (0,30 in Ukrainian).
+ * indexed j), then F(D), C, C_a, C_p as the formula defines them, j's range and each option's part (written once, in
+ * its declaration: [ModelOption.note]), with the numbers in [ReportLanguage]'s notation (0,30 in Ukrainian).
  */
 object FormulaOmml {
     /** The defaults of every mode, in the assignment's order (what each mode draws when it opens). */
@@ -28,7 +28,7 @@ object FormulaOmml {
         val result = Omml.sub(Omml.italic("C"), Omml.italic("res")) + Omml.upright("=")
         val parts = listOf(result + sum(formula, language)) +
             formula.definitions.map { definition(it, language, formula.lights) } + options(formula)
-        return parts.joinToString(Omml.upright(",") + Omml.QUAD)
+        return parts.joinToString(Equation.comma)
     }
 
     /** The right-hand side, as FormulaText writes it. */
@@ -44,26 +44,24 @@ object FormulaOmml {
         return before + sigma + dim + Omml.delimited(joined(grouped))
     }
 
-    /** What the options change: j's range, Blinn-Phong's cos α, the per-vertex blend. */
+    /** j's range, then each option's part ([ModelOption.note]: Blinn-Phong's cos α, the per-vertex blend). */
     private fun options(formula: LightingFormula): List<String> = buildList {
         if (formula.lights > 1) add(Omml.italic("j") + Omml.upright("=1…${formula.lights}"))
-        if (formula.reflection == ReflectionModel.BLINN_PHONG) {
-            val lv = Omml.italic("L") + PLUS + Omml.italic("V")
-            add(
-                Omml.upright("cos") + Omml.italic("α") + Omml.upright("=") + Omml.italic("N") + DOT + Omml.italic("H") +
-                    Omml.upright(",") + Omml.QUAD + Omml.italic("H") + Omml.upright("=") +
-                    Omml.fraction(lv, Omml.delimited(lv, "|", "|"))
-            )
-        }
-        if (formula.shading == ShadingRate.PER_VERTEX) {
-            val at = { i: String -> Omml.sub(Omml.italic("C"), Omml.italic("res")) + Omml.delimited(i) }
-            add(
-                at(Omml.italic("P")) + Omml.upright("=") +
-                    (1..3).joinToString(PLUS) {
-                        Omml.sub(Omml.italic("w"), Omml.upright("$it")) + at(symbol("P", "$it"))
-                    }
-            )
-        }
+        ModelOption.ALL.mapNotNullTo(this) { it.note(formula.options)?.invoke(Equation) }
+    }
+
+    /** The options' parts as OMML. */
+    private object Equation : FormulaWriter {
+        override fun upright(text: String) = Omml.upright(text)
+        override fun italic(text: String) = Omml.italic(text)
+        override fun sub(base: String, index: String) = Omml.sub(base, index)
+        override fun fraction(numerator: String, denominator: String) = Omml.fraction(numerator, denominator)
+        override fun delimited(inner: String, open: String, close: String) = Omml.delimited(inner, open, close)
+        override val equals = Omml.upright("=")
+        override val plus = PLUS
+        override val dot = DOT
+        override val times = ""
+        override val comma = Omml.upright(",") + Omml.QUAD
     }
 
     /** [letter] indexed j when [several] lights are summed. */

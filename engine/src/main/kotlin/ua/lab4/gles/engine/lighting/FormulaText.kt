@@ -7,8 +7,8 @@ import org.joml.Vector3fc
  * A [LightingFormula] as the hint's text (the same in every language: only symbols). First line:
  * Cres = F(D)·(Ka·Ca·Cp + Kd·cosθ·C·Cp + Ks·cosᵖα·C) with the formula's terms and their values (Cres = 0 without
  * a term; Ka·Ca·Cp + F(D)·(…) with the ambient term outside F(D)); second, when the formula has definitions or
- * options, those joined by "; ": F(D), C = I·colour, Ca, Cp, then Blinn-Phong's cosα = N·H and the per-vertex
- * note. Numbers use a decimal point.
+ * options, those joined by "; ": F(D), C = I·colour, Ca, Cp, then j's range and each option's part of the formula
+ * ([ModelOption.note]). Numbers use a decimal point.
  */
 public object FormulaText {
     /** The formula [c] draws with [lights] lights ([LightingFormula.of]) as text. */
@@ -37,11 +37,25 @@ public object FormulaText {
         return "$before$sigma$dim(${joined(grouped)})"
     }
 
-    /** What the options change, as symbols: α for Blinn-Phong; per vertex, the corners P₁..P₃ blended by weight. */
+    /** j's range, then each option's part ([ModelOption.note]: Blinn-Phong's cosα = N·H, the per-vertex blend). */
     private fun options(formula: LightingFormula): List<String> = ArrayList<String>().apply {
         if (formula.lights > 1) add("j = 1…${formula.lights}")
-        if (formula.reflection == ReflectionModel.BLINN_PHONG) add("cosα = N·H, H = (L + V)/|L + V|")
-        if (formula.shading == ShadingRate.PER_VERTEX) add("Cres(P) = w₁·Cres(P₁) + w₂·Cres(P₂) + w₃·Cres(P₃)")
+        ModelOption.ALL.mapNotNullTo(this) { it.note(formula.options)?.invoke(Plain) }
+    }
+
+    /** The options' parts as plain text: `cosα = N·H, H = (L + V)/|L + V|`. */
+    private object Plain : FormulaWriter {
+        override fun upright(text: String) = text
+        override fun italic(text: String) = text
+        override fun sub(base: String, index: String) =
+            base + if (index.all { it in '0'..'9' }) index.map { SUBSCRIPTS[it - '0'] }.joinToString("") else index
+        override fun fraction(numerator: String, denominator: String) = "($numerator)/$denominator"
+        override fun delimited(inner: String, open: String, close: String) = "$open$inner$close"
+        override val equals = " = "
+        override val plus = " + "
+        override val dot = "·"
+        override val times = "·"
+        override val comma = ", "
     }
 
     /** One term; [j] ("j" or "") indexes the light's symbols θ, α and C. */
@@ -77,5 +91,6 @@ public object FormulaText {
     }
 
     private const val SUPERSCRIPTS = "⁰¹²³⁴⁵⁶⁷⁸⁹"
+    private const val SUBSCRIPTS = "₀₁₂₃₄₅₆₇₈₉"
     private const val WHOLE_EPSILON = 0.05f
 }

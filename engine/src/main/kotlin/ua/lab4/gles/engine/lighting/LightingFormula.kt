@@ -19,10 +19,11 @@ public data class LightingFormula(
      * assignment's first formula, [AmbientPlacement.OUTSIDE_F]); false: F(D) multiplies the whole sum.
      */
     val ambientOutside: Boolean = false,
-    /** How cosα is taken: V·R (Phong) or N·H with H = (L + V)/|L + V| (Blinn-Phong); matters with a specular term. */
-    val reflection: ReflectionModel = ReflectionModel.PHONG,
-    /** Where the formula is evaluated: per fragment, or at the vertices with the colour interpolated between. */
-    val shading: ShadingRate = ShadingRate.PER_FRAGMENT,
+    /**
+     * Each option's value whose part of the formula it states ([ModelOption.note]: Blinn-Phong's cosα = N·H, the
+     * per-vertex blend); an option drawn at its default, or whose value states nothing, is at its default here.
+     */
+    val options: ModelChoices = ModelChoices.DEFAULT,
     /**
      * How many lights the sum runs over: past 1, Cres = Ka·Ca·Cp + Σ_j F(D_j)·(Kd·cosθ_j·C_j·Cp + Ks·cosᵖα_j·C_j),
      * the ambient term outside (the assignment's formula for several sources).
@@ -58,7 +59,7 @@ public data class LightingFormula(
          * term alone is the same for any number of lights: then [lights] is 1); C = I·colour unless the light is
          * white of intensity 1, only when a term (or Ca = C) uses C; Ca = C when the ambient follows the light and
          * the ambient term is on; Cp when the surface colour replaces the objects' own and a term uses Cp; the
-         * reflection model with a specular term, the shading rate with some term (black is black at any rate).
+         * options' parts ([ModelOption.note]) as drawn, with some term (black is black at any rate).
          */
         public fun of(c: LightingControls, lights: Int = 1): LightingFormula {
             val terms = ArrayList<FormulaTerm>().apply {
@@ -80,10 +81,15 @@ public data class LightingFormula(
                 if (c.ambientOn || c.diffuseOn) c.surfaceColor?.let { add(FormulaDefinition.Surface(it)) }
             }
             val ambientOutside = dimmed && outside && c.ambientOn
-            val reflection = ModelOption.REFLECTION.drawn(c, lights)
-            val shading = if (terms.isEmpty()) ShadingRate.PER_FRAGMENT else c.shading
             val summed = if (lit) lights else 1
-            return LightingFormula(terms, dimmed, definitions, ambientOutside, reflection, shading, summed)
+            return LightingFormula(terms, dimmed, definitions, ambientOutside, stated(c, terms, lights), summed)
+        }
+
+        /** The options' values whose part the formula states: as drawn, none without a term (black at any). */
+        private fun stated(c: LightingControls, terms: List<FormulaTerm>, lights: Int): ModelChoices {
+            if (terms.isEmpty()) return ModelChoices.DEFAULT
+            val drawn = c.options.map { o, v -> o.drawnValue(v, c.specularOn, c.attenuationOn, lights) }
+            return drawn.map { o, v -> if (o.note(drawn) == null) o.values[0] else v }
         }
     }
 }

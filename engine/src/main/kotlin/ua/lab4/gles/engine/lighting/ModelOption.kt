@@ -32,6 +32,11 @@ public class ModelOption<T : ShaderOption> private constructor(
     public val hints: List<String?>,
     /** With several lights the value they force ([forcedBy]), its switch label and hint line (resource names). */
     public val forced: Forced<T>? = null,
+    /**
+     * Its part of the formula for each value while it is drawn, after the formula's definitions (the hint's and the
+     * report's, [FormulaWriter]); null or absent: none (the default's, or an option that reshapes the sum instead).
+     */
+    public val notes: List<((FormulaWriter) -> String)?> = emptyList(),
     private val matters: (specular: Boolean, attenuated: Boolean) -> Boolean = { _, _ -> true }
 ) {
     /** The app's switch for an option: [labels] are resource names, one for a check box or one per value. */
@@ -81,6 +86,9 @@ public class ModelOption<T : ShaderOption> private constructor(
     public fun drawn(c: LightingControls, lights: Int): T =
         drawn(c.options[this], c.specularOn, c.attenuationOn, lights)
 
+    /** The part of the formula [choices]' value of this option adds (its [notes] entry), null if none. */
+    public fun note(choices: ModelChoices): ((FormulaWriter) -> String)? = notes.getOrNull(values.indexOf(choices[this]))
+
     /** Whether [lights] lights force this option (its switch then shows [Forced.label], disabled). */
     public fun forcedBy(lights: Int): Boolean = forced != null && lights > 1
 
@@ -116,6 +124,11 @@ public class ModelOption<T : ShaderOption> private constructor(
             benchLabel = "Blinn-Phong",
             switch = Switch(checkBox = false, labels = listOf("model_phong", "model_blinn")),
             hints = listOf(null, "hint_blinn"),
+            notes = listOf(null, { w ->
+                val lv = w.italic("L") + w.plus + w.italic("V")
+                w.upright("cos") + w.italic("α") + w.equals + w.italic("N") + w.dot + w.italic("H") + w.comma +
+                    w.italic("H") + w.equals + w.fraction(lv, w.delimited(lv, "|", "|"))
+            }),
             matters = { specular, _ -> specular }
         )
 
@@ -130,7 +143,13 @@ public class ModelOption<T : ShaderOption> private constructor(
             previewSummary = "N per vertex",
             benchLabel = "per vertex",
             switch = Switch(checkBox = false, labels = listOf("model_per_fragment", "model_per_vertex")),
-            hints = listOf(null, "hint_per_vertex")
+            hints = listOf(null, "hint_per_vertex"),
+            notes = listOf(null, { w ->
+                val at = { p: String -> w.sub(w.italic("C"), w.italic("res")) + w.delimited(p) }
+                at(w.italic("P")) + w.equals + (1..3).joinToString(w.plus) {
+                    w.sub(w.italic("w"), w.upright("$it")) + w.times + at(w.sub(w.italic("P"), w.italic("$it")))
+                }
+            })
         )
 
         /**
@@ -150,39 +169,29 @@ public class ModelOption<T : ShaderOption> private constructor(
     }
 }
 
-/**
- * One value of each [ModelOption] (an immutable value: equal choices are equal): what [LightingControls] and
- * [LightingVariant] hold, every option at its default unless set ([with]).
- */
-public class ModelChoices private constructor(private val picked: List<ShaderOption>) {
-    /** The value of [option]. */
-    @Suppress("UNCHECKED_CAST")
-    public operator fun <T : ShaderOption> get(option: ModelOption<T>): T = picked[ModelOption.ALL.indexOf(option)] as T
+/** How the highlight's cosine is taken: the assignment's reflected ray, or the half vector (OpenGL's old default). */
+public enum class ReflectionModel(override val define: String?) : ShaderOption {
+    /** cosα = V·R with R = reflect(−L, N) (the assignment's). */
+    PHONG(null),
 
-    /** These choices with [value] for its option. */
-    public fun with(value: ShaderOption): ModelChoices {
-        val at = ModelOption.ALL.indexOf(ModelOption.of(value))
-        return ModelChoices(picked.mapIndexed { i, v -> if (i == at) value else v })
-    }
+    /** cosα = N·H with H = normalize(L + V) (Blinn-Phong: OpenGL's fixed pipeline, three.js, most engines). */
+    BLINN_PHONG("USE_BLINN")
+}
 
-    /** Every value, in [ModelOption.ALL]'s order. */
-    public val values: List<ShaderOption> get() = picked
+/** Where the formula is evaluated. */
+public enum class ShadingRate(override val define: String?) : ShaderOption {
+    /** In the fragment shader, at every pixel (the assignment's shaders). */
+    PER_FRAGMENT(null),
 
-    /** Each option's value mapped by [f] (e.g. [ModelOption.drawn]), as choices. */
-    public fun map(f: (ModelOption<*>, ShaderOption) -> ShaderOption): ModelChoices =
-        ModelChoices(ModelOption.ALL.mapIndexed { i, o -> f(o, picked[i]) })
+    /** In the vertex shader, at the vertices; the fragment shader interpolates the colour (Gouraud). */
+    PER_VERTEX("PER_VERTEX")
+}
 
-    override fun equals(other: Any?): Boolean = other is ModelChoices && other.picked == picked
+/** Whether F(D) dims the ambient term too. Matters only for an attenuated variant. */
+public enum class AmbientPlacement(override val define: String?) : ShaderOption {
+    /** I = F(D)·(Ia·Ka + I·(Kd·cosθ + Ks·cosᵖα)): the ambient term dims too (the assignment's one-source form). */
+    INSIDE_F(null),
 
-    override fun hashCode(): Int = picked.hashCode()
-
-    override fun toString(): String = picked.joinToString(", ", "ModelChoices(", ")")
-
-    public companion object {
-        /** Every option at the assignment's choice. */
-        public val DEFAULT: ModelChoices = ModelChoices(ModelOption.ALL.map { it.values[0] })
-
-        /** [DEFAULT] with each of [values] set. */
-        public fun of(vararg values: ShaderOption): ModelChoices = values.fold(DEFAULT) { c, v -> c.with(v) }
-    }
+    /** I = Ia·Ka + I·F(D)·(Kd·cosθ + Ks·cosᵖα): the ambient term is not dimmed (the assignment's first form). */
+    OUTSIDE_F("AMBIENT_OUTSIDE_F")
 }
