@@ -22,6 +22,23 @@ object Cli {
     /** Usage lines are wrapped at this width, the same on every terminal (the committed help files rely on it). */
     const val USAGE_WIDTH = 118
 
+    /**
+     * [paragraph] as description lines for a usage built in code (words greedily filled to [width] columns, the
+     * width the hand-written descriptions keep, inside picocli's [USAGE_WIDTH]), e.g. one that lists declarations.
+     */
+    fun wrap(paragraph: String, width: Int = DESCRIPTION_WIDTH): List<String> {
+        val lines = ArrayList<String>()
+        for (word in paragraph.split(' ').filter { it.isNotEmpty() }) {
+            val last = lines.lastOrNull()
+            val fits = last != null && last.length + 1 + word.length <= width
+            if (fits) lines[lines.lastIndex] = "$last $word" else lines.add(word)
+        }
+        return lines
+    }
+
+    /** The width of a description's lines ([wrap]). */
+    const val DESCRIPTION_WIDTH = 108
+
     /** A command-line program: picocli-annotated options, then [check], then [run]. */
     interface Tool {
         /** Throws IllegalArgumentException with one readable line when the options do not fit together. */

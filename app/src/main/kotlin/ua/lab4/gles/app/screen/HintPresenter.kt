@@ -36,7 +36,7 @@ class HintPresenter(
         glCallFailed = context.getString(R.string.render_failed_gl),
         oddSurface = context.getString(R.string.no_surface_format),
         model = ModelWords(
-            ModelOption.ALL.flatMap { it.hintNames }.associateWith { context.getString(OptionStrings.id(it)) }
+            OptionStrings(context).let { names -> ModelOption.ALL.flatMap { it.hintNames }.associateWith(names::text) }
         )
     )
 

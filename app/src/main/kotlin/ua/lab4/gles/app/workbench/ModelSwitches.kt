@@ -18,6 +18,9 @@ import ua.lab4.gles.engine.lighting.ShaderOption
  * their state, at least 48 dp tall. UI thread only.
  */
 class ModelSwitches(context: Context, private val edit: ((LightingControls) -> LightingControls) -> Unit) {
+    /** The options' strings, resolved once. */
+    private val strings = OptionStrings(context)
+
     /** One option's widget: a [CheckBox] or a [RadioGroup], and its buttons (one, or one per value). */
     class Switch(val option: ModelOption<*>, val view: View, val buttons: List<CompoundButton>)
 
@@ -45,7 +48,7 @@ class ModelSwitches(context: Context, private val edit: ((LightingControls) -> L
                 val forced = s.option.forcedBy(lights)
                 s.view.isEnabled = !forced
                 val label = s.option.forced?.takeIf { forced }?.label ?: s.option.switch.labels[0]
-                s.view.setText(OptionStrings.id(label))
+                s.view.setText(strings.id(label))
                 s.view.isChecked = forced || at == 0
             } else {
                 (s.view as RadioGroup).check(s.buttons[at].id)
@@ -55,7 +58,7 @@ class ModelSwitches(context: Context, private val edit: ((LightingControls) -> L
 
     private fun checkBox(context: Context, option: ModelOption<*>): Switch {
         val box = CheckBox(context).apply {
-            setText(OptionStrings.id(option.switch.labels[0]))
+            setText(strings.id(option.switch.labels[0]))
             style(this)
             setOnCheckedChangeListener { _, on -> edit { it.with(option.values[if (on) 0 else 1]) } }
         }
@@ -63,7 +66,7 @@ class ModelSwitches(context: Context, private val edit: ((LightingControls) -> L
     }
 
     private fun group(context: Context, option: ModelOption<*>): Switch {
-        val buttons = option.switch.labels.map { radio(context, OptionStrings.id(it)) }
+        val buttons = option.switch.labels.map { radio(context, strings.id(it)) }
         val group = RadioGroup(context).apply {
             // One button a line: at font scale 2.0 on a 360 dp phone a pair side by side cuts the second one off.
             orientation = RadioGroup.VERTICAL

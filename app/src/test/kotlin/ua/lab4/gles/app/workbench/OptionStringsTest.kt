@@ -4,23 +4,36 @@ import java.io.File
 import org.junit.Assert.assertEquals
 import org.junit.Assert.assertTrue
 import org.junit.Test
-import ua.lab4.gles.R
+import org.junit.runner.RunWith
+import org.robolectric.RobolectricTestRunner
+import org.robolectric.RuntimeEnvironment
+import org.robolectric.annotation.Config
 import ua.lab4.gles.engine.lighting.ModelOption
 
 /**
- * The app's table of the options' strings is the engine's declarations, resolved: every resource name a
- * [ModelOption] declares is in [OptionStrings] as the R.string of that name, nothing else is, and both languages
- * have it. Plain JVM (R is a generated class; the strings.xml files are read as text).
+ * The app's strings of the options are the engine's declarations, resolved: every resource name a [ModelOption]
+ * declares resolves to the app's string of that name (Robolectric, in English and with `uk`), both strings.xml
+ * files have it (read as text: Robolectric would fall back to English), and each check box and radio group has the
+ * labels its option's values need.
  */
+@RunWith(RobolectricTestRunner::class)
 class OptionStringsTest {
     private val declared = ModelOption.ALL.flatMap { it.resourceNames }.toSet()
 
     @Test
-    fun `every name an option declares is the R string of that name`() {
+    fun `every declared name is an English string`() = assertEveryNameResolves()
+
+    @Test
+    @Config(qualifiers = "uk")
+    fun `every declared name is a Ukrainian string`() = assertEveryNameResolves()
+
+    private fun assertEveryNameResolves() {
+        val context = RuntimeEnvironment.getApplication()
+        val strings = OptionStrings(context)
         for (name in declared) {
-            assertEquals(name, R.string::class.java.getField(name).getInt(null), OptionStrings.id(name))
+            assertTrue("$name has no text", strings.text(name).isNotBlank())
+            assertEquals(name, context.resources.getResourceEntryName(strings.id(name)))
         }
-        assertEquals("the table holds only declared names", declared, OptionStrings.names)
     }
 
     @Test

@@ -17,12 +17,10 @@ internal abstract class BenchSwitch(val label: String) {
 
     override fun toString(): String = label
 
-    /** [option] switched to its second value (the ambient term outside F(D) with F(D) on, so that it shows). */
+    /** [option] switched to its second value, with what it declares it needs to show ([ModelOption.benchControls]). */
     private class Option(private val option: ModelOption<*>) : BenchSwitch(option.benchLabel) {
-        override fun flip(lab: LightingLab): Boolean {
-            val c = lab.scene.controls.with(option.values[1])
-            return lab.setControls(if (option === ModelOption.AMBIENT) c.copy(attenuationOn = true) else c)
-        }
+        override fun flip(lab: LightingLab): Boolean =
+            lab.setControls(option.benchControls(lab.scene.controls.with(option.values[1])))
     }
 
     companion object {

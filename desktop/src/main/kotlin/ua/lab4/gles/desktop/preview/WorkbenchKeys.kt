@@ -34,20 +34,15 @@ import ua.lab4.gles.engine.scene.LightingLab
  * 5-9 the presets (diffuse only, diffuse + ambient, all three, the mode's own = reset, cyan light on yellow);
  * Q/A Ka up/down, W/S Kd, E/D Ks (0.05 steps), R/F p (×/÷ 1.25), T/G kq (0.05), Y/H I (0.1);
  * Z, X, C, V switch ambient, diffuse, specular, F(D); L and K cycle the light's and the surface's colour;
- * each [ModelOption]'s key flips it (O the ambient term outside F(D) or back, B Phong | Blinn-Phong, N per fragment |
- * per vertex);
+ * each [ModelOption]'s key ([ModelOption.previewKey]) flips it to its next value;
  * P the probe switch (a click or drag then probes), Backspace clears the probe; + and − add and remove lights
  * ([LightKeys], which also has L and Y/H while a light past light 1 is selected). Values stop at their ranges; a
  * coefficient's key switches its term on by the engine's rule ([Coefficient.set]), as the app's sliders do.
  */
 object WorkbenchKeys {
-    /**
-     * The keys, for the window title and `--help` (a constant: picocli's annotation takes it; PreviewKeysTest keeps
-     * the options' part equal to their [ModelOption.previewSummary]s).
-     */
-    const val SUMMARY = "5-9 presets, Q/A W/S E/D Ka Kd Ks, R/F p, T/G kq, Y/H I, Z X C V terms, " +
-        "L/K colours, O ambient in/out of F(D), B Blinn-Phong, N per vertex, P probe, Backspace clear, " +
-        LightKeys.SUMMARY
+    /** The keys, for the window title and `--help`: each option's part is its [ModelOption.previewSummary]. */
+    val SUMMARY: String = "5-9 presets, Q/A W/S E/D Ka Kd Ks, R/F p, T/G kq, Y/H I, Z X C V terms, L/K colours, " +
+        ModelOption.SHOWN.joinToString(", ") { it.previewSummary } + ", P probe, Backspace clear, " + LightKeys.SUMMARY
 
     /** Applies [key]; returns what changed (one line), or null when the key is not a workbench key. */
     fun apply(lab: LightingLab, key: Int): String? {

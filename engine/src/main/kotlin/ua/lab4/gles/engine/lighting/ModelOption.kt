@@ -26,6 +26,8 @@ public class ModelOption<T : ShaderOption> private constructor(
     public val previewSummary: String,
     /** `./lab4 bench`'s label for the switch to [values]`[1]`. */
     public val benchLabel: String,
+    /** What the bench switches on with it so that it shows (the ambient placement: F(D)); default nothing. */
+    public val benchControls: (LightingControls) -> LightingControls = { it },
     /** The app's switch: a check box (on = [values]`[0]`) or one radio button per value. */
     public val switch: Switch,
     /** The hint's line (a resource name) for each value while it is drawn; null: no line (the default's). */
@@ -106,6 +108,7 @@ public class ModelOption<T : ShaderOption> private constructor(
             previewKey = 'O',
             previewSummary = "O ambient in/out of F(D)",
             benchLabel = "ambient outside F(D)",
+            benchControls = { it.copy(attenuationOn = true) },
             switch = Switch(checkBox = true, labels = listOf("model_ambient_inside")),
             hints = listOf(null, "hint_ambient_outside"),
             forced = Forced(AmbientPlacement.OUTSIDE_F, "model_ambient_forced", "hint_ambient_forced"),
