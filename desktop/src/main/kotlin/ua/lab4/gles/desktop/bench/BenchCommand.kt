@@ -28,7 +28,7 @@ class BenchCommand : Cli.Tool {
             "fresh context (MESA_SHADER_CACHE_DISABLE=true, as ./lab4 bench sets it: a cold cache) and the first " +
             "after a mode switch, the frame against a full-screen pass of the same shader (fill x), and all-highp " +
             "against the shipped shaders interleaved frame by frame in one context (highp x). Then each workbench " +
-            "switch per mode (${BenchSwitch.entries.joinToString(", ")}): GL calls and B/frame after it, the " +
+            "switch per mode (a ${BenchSwitch.entries.joinToString(", ")}): GL calls and B/frame after it, the " +
             "steady frame before and after it, and the first frame after it (the median of 3 fresh contexts, each " +
             "switched after N untimed frames). Prints the tables and writes FILE."
         spec.usageMessage().description(*(Cli.wrap(text) + "").toTypedArray())

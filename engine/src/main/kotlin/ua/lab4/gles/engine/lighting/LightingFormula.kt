@@ -88,7 +88,7 @@ public data class LightingFormula(
         /** The options' values whose part the formula states: as drawn, none without a term (black at any). */
         private fun stated(c: LightingControls, terms: List<FormulaTerm>, lights: Int): ModelChoices {
             if (terms.isEmpty()) return ModelChoices.DEFAULT
-            val drawn = c.options.map { o, v -> o.drawnValue(v, c.specularOn, c.attenuationOn, lights) }
+            val drawn = c.options.map { o, v -> o.drawnValue(v, c.diffuseOn, c.specularOn, c.attenuationOn, lights) }
             return drawn.map { o, v -> if (o.note(drawn) == null) o.values[0] else v }
         }
     }

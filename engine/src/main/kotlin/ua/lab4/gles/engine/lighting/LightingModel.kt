@@ -140,8 +140,7 @@ public object LightingModel {
         val c = lightColor
         val a = lighting.ambientColor
         // Where the ambient term stands, by the option's one rule (several lights put it outside F(D)).
-        val outside =
-            ModelOption.AMBIENT.drawn(v.ambient, v.specular, v.attenuated, v.lights) == AmbientPlacement.OUTSIDE_F
+        val outside = ModelOption.AMBIENT.drawn(v) == AmbientPlacement.OUTSIDE_F
         val ka = if (!withAmbient) {
             0.0
         } else if (outside) {

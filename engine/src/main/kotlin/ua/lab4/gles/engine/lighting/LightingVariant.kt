@@ -108,5 +108,5 @@ public data class LightingVariant(
      * not matter for these terms back at its default; the one several lights force).
      */
     public fun normalized(): LightingVariant =
-        copy(options = options.map { o, v -> o.drawnValue(v, specular, attenuated, lights) })
+        copy(options = options.map { o, v -> o.drawnValue(v, diffuse, specular, attenuated, lights) })
 }

@@ -2,12 +2,13 @@ package ua.lab4.gles.engine.lighting
 
 /**
  * One option of the lighting model past its terms, declared once with what every front end needs: its values
- * (each a [ShaderOption] naming its `#define`; the assignment's choice first, with none), `shots`' flag `--<id>`
- * and words, `shots`' JSON key, the preview's key, the bench's label, the app's switch (labels and hint lines as
- * resource NAMES, which the app's table resolves) and the rule of when it matters ([drawn]). The workbench, the
- * preview, shots, bench, the saved state, the hint and the report iterate [ALL]; adding an option is a value here,
- * its enum in VariantOptions.kt, a `#ifdef` in lighting.glsl, its case in [LightingModel] and [LightingFormula], and
- * its strings (docs/ARCHITECTURE.md, "Adding a lighting option").
+ * (each a [ShaderOption] naming its `#define`; the assignment's choice first, with none; the enums are at the end of
+ * this file), `shots`' flag `--<id>`, words, help and JSON key, the preview's key, the bench's label, the app's
+ * switch (labels and hint lines as resource NAMES, which the app resolves by name), its part of the formula
+ * ([notes]) and the rule of when it matters ([drawn]). The workbench, the preview, shots, bench, the saved state,
+ * the hint and the report iterate [ALL]; adding an option is its declaration and enum here, a `#ifdef` in
+ * lighting.glsl, its case in [LightingModel], its strings in both strings.xml, and [LightingFormula] only if it
+ * reshapes the sum (docs/ARCHITECTURE.md, "Adding a lighting option").
  */
 public class ModelOption<T : ShaderOption> private constructor(
     /** The stable id: `shots --<id>`, the saved state's key, the app's key for its strings. */
@@ -39,7 +40,7 @@ public class ModelOption<T : ShaderOption> private constructor(
      * report's, [FormulaWriter]); null or absent: none (the default's, or an option that reshapes the sum instead).
      */
     public val notes: List<((FormulaWriter) -> String)?> = emptyList(),
-    private val matters: (specular: Boolean, attenuated: Boolean) -> Boolean = { _, _ -> true }
+    private val matters: (diffuse: Boolean, specular: Boolean, attenuated: Boolean) -> Boolean = { _, _, _ -> true }
 ) {
     /** The app's switch for an option: [labels] are resource names, one for a check box or one per value. */
     public class Switch(public val checkBox: Boolean, public val labels: List<String>)
@@ -65,18 +66,24 @@ public class ModelOption<T : ShaderOption> private constructor(
     }
 
     /**
-     * The value drawn for [value] with these terms and [lights] lights: the forced one with several lights, else
-     * [value] where it matters (e.g. the reflection model only with a specular term), else the default. The one
-     * rule the variant ([LightingVariant.normalized]), the formula and the hint follow.
+     * The value [v] draws of this option, by its terms and lights: the default where it does not matter (e.g. the
+     * reflection model without a specular term), else the forced one with several lights, else its own. The one
+     * rule the variant ([LightingVariant.normalized]), the CPU model, the formula and the hint follow.
      */
     @Suppress("UNCHECKED_CAST")
-    public fun drawn(value: T, specular: Boolean, attenuated: Boolean, lights: Int): T =
-        drawnValue(value, specular, attenuated, lights) as T
+    public fun drawn(v: LightingVariant): T =
+        drawnValue(v.options[this], v.diffuse, v.specular, v.attenuated, v.lights) as T
 
-    /** [drawn] for a value known only as a [ShaderOption] of this option. */
-    internal fun drawnValue(value: ShaderOption, specular: Boolean, attenuated: Boolean, lights: Int): ShaderOption =
+    /** [drawn] for a value known only as a [ShaderOption] of this option, with these terms and [lights] lights. */
+    internal fun drawnValue(
+        value: ShaderOption,
+        diffuse: Boolean,
+        specular: Boolean,
+        attenuated: Boolean,
+        lights: Int
+    ): ShaderOption =
         when {
-            !matters(specular, attenuated) -> values[0]
+            !matters(diffuse, specular, attenuated) -> values[0]
             forced != null && lights > 1 -> forced.value
             else -> value
         }
@@ -85,8 +92,9 @@ public class ModelOption<T : ShaderOption> private constructor(
     public fun next(value: ShaderOption): T = values[(values.indexOf(value) + 1) % values.size]
 
     /** The value [c] draws with [lights] lights ([drawn] of its switched-on terms). */
+    @Suppress("UNCHECKED_CAST")
     public fun drawn(c: LightingControls, lights: Int): T =
-        drawn(c.options[this], c.specularOn, c.attenuationOn, lights)
+        drawnValue(c.options[this], c.diffuseOn, c.specularOn, c.attenuationOn, lights) as T
 
     /** The part of the formula [choices]' value of this option adds (its [notes] entry), null if none. */
     public fun note(choices: ModelChoices): ((FormulaWriter) -> String)? = notes.getOrNull(values.indexOf(choices[this]))
@@ -112,7 +120,7 @@ public class ModelOption<T : ShaderOption> private constructor(
             switch = Switch(checkBox = true, labels = listOf("model_ambient_inside")),
             hints = listOf(null, "hint_ambient_outside"),
             forced = Forced(AmbientPlacement.OUTSIDE_F, "model_ambient_forced", "hint_ambient_forced"),
-            matters = { _, attenuated -> attenuated }
+            matters = { _, _, attenuated -> attenuated }
         )
 
         /** The highlight's cosine: V·R or N·H. */
@@ -132,7 +140,7 @@ public class ModelOption<T : ShaderOption> private constructor(
                 w.upright("cos") + w.italic("α") + w.equals + w.italic("N") + w.dot + w.italic("H") + w.comma +
                     w.italic("H") + w.equals + w.fraction(lv, w.delimited(lv, "|", "|"))
             }),
-            matters = { specular, _ -> specular }
+            matters = { _, specular, _ -> specular }
         )
 
         /** Per fragment or per vertex. */

@@ -32,12 +32,15 @@ class ModelOptionTest {
     @Test
     fun `the reflection model matters only with a highlight, the ambient placement only with F(D), lights force it`() {
         val blinn = ReflectionModel.BLINN_PHONG
-        assertEquals(ReflectionModel.PHONG, ModelOption.REFLECTION.drawn(blinn, false, true, 1))
-        assertEquals(blinn, ModelOption.REFLECTION.drawn(blinn, true, false, 1))
+        val diffuse = LightingVariant.AMBIENT_DIFFUSE_ATTENUATED
+        val specular = LightingVariant.AMBIENT_SPECULAR
+        assertEquals(ReflectionModel.PHONG, ModelOption.REFLECTION.drawn(diffuse.with(blinn)))
+        assertEquals(blinn, ModelOption.REFLECTION.drawn(specular.with(blinn)))
         val outside = AmbientPlacement.OUTSIDE_F
-        assertEquals(AmbientPlacement.INSIDE_F, ModelOption.AMBIENT.drawn(outside, true, false, 1))
-        assertEquals(outside, ModelOption.AMBIENT.drawn(AmbientPlacement.INSIDE_F, false, true, 2))
-        assertEquals(ShadingRate.PER_VERTEX, ModelOption.SHADING.drawn(ShadingRate.PER_VERTEX, false, false, 3))
+        assertEquals(AmbientPlacement.INSIDE_F, ModelOption.AMBIENT.drawn(specular.with(outside)))
+        assertEquals(outside, ModelOption.AMBIENT.drawn(diffuse.copy(lights = 2)))
+        val perVertex = ShadingRate.PER_VERTEX
+        assertEquals(perVertex, ModelOption.SHADING.drawn(specular.copy(specular = false, lights = 3).with(perVertex)))
         val c = LightingControls.of(Lighting.DIFFUSE).with(blinn).with(outside)
         assertEquals(c.toLighting().variant.reflection, ModelOption.REFLECTION.drawn(c, 1))
         assertEquals(c.toLighting(2).variant.ambient, ModelOption.AMBIENT.drawn(c, 2))
