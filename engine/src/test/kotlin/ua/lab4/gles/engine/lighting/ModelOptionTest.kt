@@ -3,6 +3,7 @@ package ua.lab4.gles.engine.lighting
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertNotNull
 import org.junit.jupiter.api.Assertions.assertNull
+import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 
 /** Each option's declaration is whole, and the one rule of when it matters is what the variant, formula and hint see. */
@@ -51,5 +52,28 @@ class ModelOptionTest {
         assertEquals(ReflectionModel.BLINN_PHONG, ModelOption.REFLECTION.parse(" Blinn "))
         val e = runCatching { ModelOption.SHADING.parse("pixel") }.exceptionOrNull()
         assertEquals("--shading wants fragment|vertex, got pixel", e?.message)
+    }
+
+    @Test
+    fun `every value's define is read by the lit shaders`() {
+        val shaders = listOf("lighting.glsl", "lit.vert", "phong.frag").joinToString("\n") { name ->
+            requireNotNull(javaClass.getResource("/ua/lab4/gles/shaders/$name")) { name }.readText()
+        }
+        for (define in ModelOption.ALL.flatMap { it.values }.mapNotNull { it.define }) {
+            val read = Regex("#if(n?def)?\\s+(defined\\()?$define\\b|defined\\($define\\)")
+            assertTrue(read.containsMatchIn(shaders), "no #ifdef $define in lighting.glsl, lit.vert or phong.frag")
+        }
+    }
+
+    @Test
+    fun `every value shows in the formula, by its notes or a case of LightingFormula`() {
+        val all = LightingControls.of(Lighting.PYRAMID)
+            .copy(ambientOn = true, diffuseOn = true, specularOn = true, attenuationOn = true)
+        for (o in ModelOption.ALL) {
+            for (v in o.values.drop(1)) {
+                val shows = LightingFormula.of(all.with(v)) != LightingFormula.of(all)
+                assertTrue(shows, "$o $v: the formula does not say it; declare its notes (or a LightingFormula case)")
+            }
+        }
     }
 }
