@@ -2,13 +2,13 @@ package ua.lab4.gles.engine.lighting
 
 /**
  * One option of the lighting model past its terms, declared once with what every front end needs: its values
- * (each a [ShaderOption] naming its `#define`; the assignment's choice first, with none; the enums are at the end of
- * this file), `shots`' flag `--<id>`, words, help and JSON key, the preview's key, the bench's label, the app's
+ * (each a [ShaderOption] naming its `#define`; the assignment's choice first, with none; its enum is in
+ * ShaderOption.kt), `shots`' flag `--<id>`, words, help and JSON key, the preview's key, the bench's label, the app's
  * switch (labels and hint lines as resource NAMES, which the app resolves by name), its part of the formula
  * ([notes]) and the rule of when it matters ([drawn]). The workbench, the preview, shots, bench, the saved state,
- * the hint and the report iterate [ALL]; adding an option is its declaration and enum here, a `#ifdef` in
- * lighting.glsl, its case in [LightingModel], its strings in both strings.xml, and [LightingFormula] only if it
- * reshapes the sum (docs/ARCHITECTURE.md, "Adding a lighting option").
+ * the hint and the report iterate [ALL]; adding an option is its declaration here, its enum in ShaderOption.kt, a
+ * `#ifdef` in lighting.glsl, its case in [LightingModel], its strings in both strings.xml, and [LightingFormula]
+ * only if it reshapes the sum (docs/ARCHITECTURE.md, "Adding a lighting option").
  */
 public class ModelOption<T : ShaderOption> private constructor(
     /** The stable id: `shots --<id>`, the saved state's key, the app's key for its strings. */
@@ -178,31 +178,4 @@ public class ModelOption<T : ShaderOption> private constructor(
         /** The option [value] is a value of. */
         public fun of(value: ShaderOption): ModelOption<*> = ALL.first { value in it.values }
     }
-}
-
-/** How the highlight's cosine is taken: the assignment's reflected ray, or the half vector (OpenGL's old default). */
-public enum class ReflectionModel(override val define: String?) : ShaderOption {
-    /** cosα = V·R with R = reflect(−L, N) (the assignment's). */
-    PHONG(null),
-
-    /** cosα = N·H with H = normalize(L + V) (Blinn-Phong: OpenGL's fixed pipeline, three.js, most engines). */
-    BLINN_PHONG("USE_BLINN")
-}
-
-/** Where the formula is evaluated. */
-public enum class ShadingRate(override val define: String?) : ShaderOption {
-    /** In the fragment shader, at every pixel (the assignment's shaders). */
-    PER_FRAGMENT(null),
-
-    /** In the vertex shader, at the vertices; the fragment shader interpolates the colour (Gouraud). */
-    PER_VERTEX("PER_VERTEX")
-}
-
-/** Whether F(D) dims the ambient term too. Matters only for an attenuated variant. */
-public enum class AmbientPlacement(override val define: String?) : ShaderOption {
-    /** I = F(D)·(Ia·Ka + I·(Kd·cosθ + Ks·cosᵖα)): the ambient term dims too (the assignment's one-source form). */
-    INSIDE_F(null),
-
-    /** I = Ia·Ka + I·F(D)·(Kd·cosθ + Ks·cosᵖα): the ambient term is not dimmed (the assignment's first form). */
-    OUTSIDE_F("AMBIENT_OUTSIDE_F")
 }
