@@ -112,7 +112,12 @@ class LightingOptionsTest {
         assertEquals(LightingVariant.AMBIENT_SPECULAR, specular.toLighting().variant, "no F(D): nothing to place")
         val diffuse = LightingControls.of(Lighting.DIFFUSE).with(ReflectionModel.BLINN_PHONG)
         assertEquals(LightingVariant.AMBIENT_DIFFUSE_ATTENUATED, diffuse.toLighting().variant, "no highlight")
-        assertEquals(16, LightingVariant.ALL.size, "4 + 4 + 8 programs a switch can reach")
+        // Today's three options (a new one multiplies this): 4 + 4 + 8 programs a switch can reach.
+        val three = listOf(ModelOption.REFLECTION, ModelOption.SHADING, ModelOption.AMBIENT)
+        val variants = LightingVariant.ALL.map { v ->
+            v.copy(options = v.options.map { o, x -> if (o in three) x else o.values[0] })
+        }
+        assertEquals(16, variants.distinct().size, "4 + 4 + 8 programs a switch can reach with these three")
         val pyramid = LightingControls.of(Lighting.PYRAMID).with(ShadingRate.PER_VERTEX)
         assertEquals(ShadingRate.PER_VERTEX, pyramid.toLighting().variant.shading)
     }
