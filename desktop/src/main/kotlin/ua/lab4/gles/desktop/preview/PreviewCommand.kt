@@ -1,8 +1,8 @@
 package ua.lab4.gles.desktop.preview
 
 import picocli.CommandLine.Command
-import picocli.CommandLine.Model.CommandSpec
 import picocli.CommandLine.Mixin
+import picocli.CommandLine.Model.CommandSpec
 import picocli.CommandLine.Option
 import picocli.CommandLine.Spec
 import ua.lab4.gles.cli.Cli

@@ -97,7 +97,8 @@ public class ModelOption<T : ShaderOption> private constructor(
         drawnValue(c.options[this], c.diffuseOn, c.specularOn, c.attenuationOn, lights) as T
 
     /** The part of the formula [choices]' value of this option adds (its [notes] entry), null if none. */
-    public fun note(choices: ModelChoices): ((FormulaWriter) -> String)? = notes.getOrNull(values.indexOf(choices[this]))
+    public fun note(choices: ModelChoices): ((FormulaWriter) -> String)? =
+        notes.getOrNull(values.indexOf(choices[this]))
 
     /** Whether [lights] lights force this option (its switch then shows [Forced.label], disabled). */
     public fun forcedBy(lights: Int): Boolean = forced != null && lights > 1
