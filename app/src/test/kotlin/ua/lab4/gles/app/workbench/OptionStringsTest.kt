@@ -13,8 +13,9 @@ import ua.lab4.gles.engine.lighting.ModelOption
 /**
  * The app's strings of the options are the engine's declarations, resolved: every resource name a [ModelOption]
  * declares resolves to the app's string of that name (Robolectric, in English and with `uk`), both strings.xml
- * files have it (read as text: Robolectric would fall back to English), and each check box and radio group has the
- * labels its option's values need.
+ * files have it (read as text: Robolectric would fall back to English; in `values` each is marked
+ * `tools:ignore="UnusedResources"`, since Lint cannot see a name resolved at run time, and only these are), and each
+ * check box and radio group has the labels its option's values need.
  */
 @RunWith(RobolectricTestRunner::class)
 class OptionStringsTest {
@@ -40,8 +41,11 @@ class OptionStringsTest {
     fun `both languages have every declared string`() {
         for (values in listOf("values", "values-uk")) {
             val xml = File("src/main/res/$values/strings.xml").readText()
-            for (name in declared) assertTrue("$values lacks $name", xml.contains("<string name=\"$name\">"))
+            for (name in declared) assertTrue("$values lacks $name", xml.contains("<string name=\"$name\""))
         }
+        val marked = Regex("<string name=\"([a-z_]+)\" tools:ignore=\"UnusedResources\">")
+            .findAll(File("src/main/res/values/strings.xml").readText()).map { it.groupValues[1] }.toSet()
+        assertEquals("the strings marked as resolved by name are the declared ones", declared, marked)
     }
 
     @Test
