@@ -8,10 +8,12 @@ import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.cli.Cli
+import picocli.CommandLine
 import ua.lab4.gles.desktop.shots.ExtraLight
 import ua.lab4.gles.desktop.shots.LightOptions
 import ua.lab4.gles.desktop.shots.ShotsCommand
 import ua.lab4.gles.engine.lighting.AmbientPlacement
+import ua.lab4.gles.engine.lighting.Coefficient
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
@@ -116,6 +118,18 @@ class ShotsCommandTest {
             assertEquals(Cli.BAD_ARGUMENT, result.exitCode, args.joinToString(" "))
             assertEquals(1, result.stderr.trimEnd().lines().size, result.stderr)
             assertTrue(result.stderr.contains(message), "${args.joinToString(" ")}: ${result.stderr}")
+        }
+    }
+
+    @Test
+    fun `each coefficient's option states the coefficient's own range`() {
+        val spec = CommandLine(ShotsCommand()).commandSpec
+        val flags = Coefficient.entries.map { it to "--" + it.name.lowercase() } +
+            (Coefficient.INTENSITY to "--light2-intensity")
+        for ((k, flag) in flags) {
+            val text = spec.findOption(flag).description().joinToString(" ")
+            val range = Regex("\\b${Regex.escape(k.range)}\\b")
+            assertTrue(range.containsMatchIn(text), "$flag: \"$text\" lacks ${k.range}")
         }
     }
 

@@ -59,9 +59,8 @@ class LightOptions {
             }
             require(at == null || k == 0 || given[k - 1].first != null) { "--light$n needs --light${n - 1} first" }
             intensity?.let {
-                val range = "0-" + Coefficient.plain(Coefficient.INTENSITY.max)
                 require(Coefficient.INTENSITY.accepts(it)) {
-                    "--light$n-intensity wants a number $range, got ${Coefficient.plain(it)}"
+                    "--light$n-intensity wants a number ${Coefficient.INTENSITY.range}, got ${Coefficient.plain(it)}"
                 }
             }
             at?.let { ExtraLight(it.xyz, color?.rgb, intensity) }

@@ -137,8 +137,7 @@ class ShotsCommand : Cli.Tool {
         for ((k, v) in coefficients) {
             require(k.accepts(v)) {
                 val option = "--" + k.name.lowercase() // --ka, --kd, --ks, --shininess, --kq, --intensity
-                val range = Coefficient.plain(k.min) + "-" + Coefficient.plain(k.max)
-                "$option wants a number $range, got ${Coefficient.plain(v)}"
+                "$option wants a number ${k.range}, got ${Coefficient.plain(v)}"
             }
         }
         return ShotRequest(

@@ -7,19 +7,19 @@ import org.joml.Vector3fc
  * What the workbench panel sets, one set per mode: the coefficients, an on/off switch per term, and the colours.
  * A term that is switched off keeps its coefficient (switching it on again brings it back) but adds nothing:
  * [toLighting] gives it 0. [lightColor] is the light's hue (channels 0-1), [intensity] is I, so the shader's C is
- * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside the ranges
- * below are rejected with an IllegalArgumentException naming the value (the panel keeps what it had, `shots`
- * prints the message as one line and exits with 2).
+ * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside their ranges
+ * ([Coefficient]'s; colour channels 0-1) are rejected with an IllegalArgumentException naming the value (the panel
+ * keeps what it had, `shots` prints the message as one line and exits with 2).
  */
 public data class LightingControls(
     val ka: Float,
     val kd: Float,
     val ks: Float,
-    /** The Phong exponent p, [MIN_SHININESS]..[MAX_SHININESS]. */
+    /** The Phong exponent p (its range is [Coefficient.SHININESS]'s, as every coefficient's). */
     val shininess: Float,
-    /** kq of F(D) = 1 / (1 + kq·D²), 0..[MAX_KQ]; 0 is the same as no dimming. */
+    /** kq of F(D) = 1 / (1 + kq·D²); 0 is the same as no dimming. */
     val kq: Float,
-    /** The light's intensity I, 0..[MAX_INTENSITY]. */
+    /** The light's intensity I. */
     val intensity: Float,
     val ambientOn: Boolean,
     val diffuseOn: Boolean,
@@ -46,14 +46,7 @@ public data class LightingControls(
 
     init {
         // The ranges are the coefficients' own (Coefficient): one home for the panel, the keys and `shots`.
-        require(Coefficient.KA.accepts(ka) && Coefficient.KD.accepts(kd) && Coefficient.KS.accepts(ks)) {
-            "Ka, Kd and Ks must be 0-1 (got $ka, $kd, $ks)"
-        }
-        require(Coefficient.SHININESS.accepts(shininess)) { "p must be $MIN_SHININESS-$MAX_SHININESS (got $shininess)" }
-        require(Coefficient.KQ.accepts(kq)) { "kq must be 0-$MAX_KQ (got $kq)" }
-        require(Coefficient.INTENSITY.accepts(intensity)) {
-            "the intensity I must be 0-$MAX_INTENSITY (got $intensity)"
-        }
+        for (c in Coefficient.entries) require(c.accepts(c.of(this))) { c.refusal(c.of(this)) }
         require(isColor(lightColor)) { "the light colour's channels must be 0-1 (got $lightColor)" }
         require(surfaceColor == null || isColor(surfaceColor)) {
             "the surface colour's channels must be 0-1 (got $surfaceColor)"
@@ -109,10 +102,6 @@ public data class LightingControls(
     )
 
     public companion object {
-        public const val MIN_SHININESS: Float = 1f
-        public const val MAX_SHININESS: Float = 1000f
-        public const val MAX_KQ: Float = 2f
-        public const val MAX_INTENSITY: Float = 5f
         private const val OLD_FLOATS = 18
 
         /** The options the first layout with options saved (reflection, shading, ambient): 21 floats. */

@@ -32,7 +32,7 @@ internal class ExtraLights {
     fun set(j: Int, hue: Vector3fc, i: Float): Boolean {
         require(LightingControls.isColor(hue)) { "light ${j + 1}'s colour channels must be 0-1 (got $hue)" }
         require(Coefficient.INTENSITY.accepts(i)) {
-            "light ${j + 1}'s intensity must be 0-${LightingControls.MAX_INTENSITY} (got $i)"
+            "light ${j + 1}'s intensity must be ${Coefficient.INTENSITY.range} (got $i)"
         }
         if (hues[j] == hue && intensities[j] == i) return false
         hues[j].set(hue)
