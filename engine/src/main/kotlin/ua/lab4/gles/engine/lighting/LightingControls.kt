@@ -111,17 +111,17 @@ public data class LightingControls(
 
         /**
          * The controls that draw exactly [lighting] (a mode's defaults). Terms the mode lacks are switched off but
-         * get values that show at once when switched on: Ks 0.3 and p 200 (the Pyramid's), Kd 0.4, kq 1 (the
-         * assignment's 1/(1 + D²)).
+         * get values that show at once when switched on: the Pyramid's Kd, Ks and p ([Lighting.PYRAMID], the one
+         * mode with all three), and kq 1 (the assignment's 1/(1 + D²)).
          */
         public fun of(lighting: Lighting): LightingControls {
             val v = lighting.variant
             val intensity = maxOf(lighting.lightColor.x(), lighting.lightColor.y(), lighting.lightColor.z())
             return LightingControls(
                 ka = lighting.ka,
-                kd = if (v.diffuse) lighting.kd else DORMANT_KD,
-                ks = if (v.specular) lighting.ks else DORMANT_KS,
-                shininess = if (v.specular) lighting.shininess else DORMANT_SHININESS,
+                kd = if (v.diffuse) lighting.kd else Lighting.PYRAMID.kd,
+                ks = if (v.specular) lighting.ks else Lighting.PYRAMID.ks,
+                shininess = if (v.specular) lighting.shininess else Lighting.PYRAMID.shininess,
                 kq = if (v.attenuated) lighting.attenuation else 1f,
                 intensity = intensity,
                 ambientOn = true,
@@ -162,10 +162,6 @@ public data class LightingControls(
         /** The value of [option] whose index [x] is exactly, or null. */
         private fun option(x: Float, option: ModelOption<*>): ShaderOption? =
             x.toInt().takeIf { it.toFloat() == x && it in option.values.indices }?.let { option.values[it] }
-
-        private const val DORMANT_KD = 0.4f
-        private const val DORMANT_KS = 0.3f
-        private const val DORMANT_SHININESS = 200f
 
         /** Whether [x] is a colour channel the controls take: a number 0-1. */
         public fun isChannel(x: Float): Boolean = x.isFinite() && x in 0f..1f

@@ -39,9 +39,11 @@ class LightingControlsTest {
             LightingVariant.AMBIENT_SPECULAR,
             pyramid.copy(diffuseOn = false, attenuationOn = false).toLighting().variant
         )
-        // Switched on again, the diffuse mode's dormant specular shows at once.
+        // Switched on again, the diffuse mode's dormant specular shows at once: the Pyramid's Ks and p.
         val diffuse = LightingControls.of(Lighting.DIFFUSE).copy(specularOn = true).toLighting()
         assertTrue(diffuse.ks > 0f && diffuse.shininess > 1f)
+        assertEquals(Lighting.PYRAMID.ks to Lighting.PYRAMID.shininess, diffuse.ks to diffuse.shininess)
+        assertEquals(Lighting.PYRAMID.kd, LightingControls.of(Lighting.SPECULAR).kd)
     }
 
     @Test
