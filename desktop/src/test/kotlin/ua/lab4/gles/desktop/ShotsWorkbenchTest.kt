@@ -15,6 +15,7 @@ import ua.lab4.gles.desktop.shots.renderShots
 import ua.lab4.gles.engine.lighting.Lighting
 import ua.lab4.gles.engine.lighting.LightingModel
 import ua.lab4.gles.engine.lighting.LightingVariant
+import ua.lab4.gles.engine.testing.SeparateFormulas
 
 /** `./lab4 shots` with workbench options, as a user runs it: one mode, a preset, values, the probe's JSON. */
 @ExtendWith(NeedsHeadlessGl::class)
@@ -66,8 +67,8 @@ class ShotsWorkbenchTest {
         val color = vec(p, "color")
         assertTrue(expectedColours.any { it.distance(color) < 1e-6 }, "colour $color is the formula's for one surface")
         // JSON floats ("0.6") read back as doubles differ from the floats used (0.6f) in the 8th digit.
-        assertEquals(LightingModel.cosTheta(point, normal, light), p.get("cosTheta").asDouble, 1e-6)
-        assertEquals(LightingModel.cosAlpha(point, normal, light, eye), p.get("cosAlpha").asDouble, 1e-6)
+        assertEquals(SeparateFormulas.cosTheta(point, normal, light), p.get("cosTheta").asDouble, 1e-6)
+        assertEquals(SeparateFormulas.cosAlpha(point, normal, light, eye), p.get("cosAlpha").asDouble, 1e-6)
         assertEquals(point.distance(light), p.get("distance").asDouble, 1e-6)
         assertEquals(LightingModel.attenuation(point.distance(light), 0.2), p.get("attenuation").asDouble, 1e-6)
         val sum = vec(p, "ambient").add(vec(p, "diffuse")).add(vec(p, "specular"))

@@ -13,23 +13,11 @@ import org.joml.Vector3fc
  * cosα = max(E·R, 0) (0 when cosθ = 0), R = reflect(-L, N), F(D) = 1/(1 + kq·D²) or 1; the variant's options
  * change it as the shaders do: Blinn-Phong takes cosα = max(N·H, 0), H = normalize(L + V); ambient OUTSIDE_F leaves
  * Ka·Ca·Cp undimmed. Per-vertex shading is the same formula at the vertices (the caller interpolates).
+ * The formula is written once, in the [evaluate] with a light colour (the rest call it); the tests check it
+ * against the cosines written out separately (the test fixtures' SeparateFormulas) and against the shaders.
  * Returns the unclamped colour; [toByte] clamps and rounds like an RGBA8 framebuffer.
  */
 public object LightingModel {
-    /** cosθ between the unit [normal] and the direction from [point] to [light]; clamped at 0. */
-    public fun cosTheta(point: Vector3dc, normal: Vector3dc, light: Vector3dc): Double =
-        max(Vector3d(light).sub(point).normalize().dot(Vector3d(normal).normalize()), 0.0)
-
-    /** cosα between the eye direction and the light ray mirrored about [normal]; clamped at 0. */
-    public fun cosAlpha(point: Vector3dc, normal: Vector3dc, light: Vector3dc, eye: Vector3dc): Double {
-        val n = Vector3d(normal).normalize()
-        val l = Vector3d(light).sub(point).normalize()
-        if (n.dot(l) <= 0.0) return 0.0
-        val reflected = Vector3d(n).mul(2.0 * n.dot(l)).sub(l)
-        val e = Vector3d(eye).sub(point).normalize()
-        return max(e.dot(reflected), 0.0)
-    }
-
     /** F(D) = 1 / (1 + kq·D²). */
     public fun attenuation(distance: Double, kq: Double): Double = 1.0 / (1.0 + kq * distance * distance)
 

@@ -8,6 +8,7 @@ import org.joml.Vector3fc
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
+import ua.lab4.gles.engine.testing.SeparateFormulas
 
 /**
  * The formula model says what the shader computes: read as arithmetic here (each term's coefficient times its
@@ -81,8 +82,8 @@ class LightingFormulaTest {
         val c = light?.let { Vector3d(it.color).mul(it.intensity.toDouble()) } ?: Vector3d(1.0)
         val ca = if (FormulaDefinition.AmbientIsLight in f.definitions) Vector3d(c) else Vector3d(1.0)
         val cp = f.definitions.filterIsInstance<FormulaDefinition.Surface>().firstOrNull()?.color ?: p.surface
-        val cosTheta = LightingModel.cosTheta(p.at, UP, p.light)
-        val cosAlpha = LightingModel.cosAlpha(p.at, UP, p.light, p.eye)
+        val cosTheta = SeparateFormulas.cosTheta(p.at, UP, p.light)
+        val cosAlpha = SeparateFormulas.cosAlpha(p.at, UP, p.light, p.eye)
         val sum = Vector3d()
         for (t in f.terms) {
             val k = t.coefficient!!.toDouble()

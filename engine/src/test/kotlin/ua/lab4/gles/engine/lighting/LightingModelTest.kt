@@ -14,12 +14,16 @@ class LightingModelTest {
     private val up = Vector3d(0.0, 1.0, 0.0)
     private val white = Vector3f(1f)
 
+    /** The model's quantities at the origin (normal up) for a light at [light] and an eye at [eye]. */
+    private fun at(light: Vector3d, eye: Vector3d = Vector3d(0.0, 5.0, 0.0)): PhongTerms =
+        LightingModel.evaluate(Lighting.PYRAMID, origin, up, light, eye, white, PhongTerms())
+
     @Test
     fun `cos theta is 1 under the light and 0_5 at 60 degrees`() {
-        assertEquals(1.0, LightingModel.cosTheta(origin, up, Vector3d(0.0, 3.0, 0.0)), 1e-12)
+        assertEquals(1.0, at(Vector3d(0.0, 3.0, 0.0)).cosTheta, 1e-12)
         val sixty = Math.toRadians(60.0)
-        assertEquals(0.5, LightingModel.cosTheta(origin, up, Vector3d(sin(sixty), cos(sixty), 0.0)), 1e-12)
-        assertEquals(0.0, LightingModel.cosTheta(origin, up, Vector3d(0.0, -1.0, 0.0)), 0.0, "clamped at 0")
+        assertEquals(0.5, at(Vector3d(sin(sixty), cos(sixty), 0.0)).cosTheta, 1e-12)
+        assertEquals(0.0, at(Vector3d(0.0, -1.0, 0.0)).cosTheta, 0.0, "clamped at 0")
     }
 
     @Test
@@ -32,11 +36,11 @@ class LightingModelTest {
     @Test
     fun `specular is full in the mirror direction and falls off beside it`() {
         val light = Vector3d(-1.0, 1.0, 0.0)
-        assertEquals(1.0, LightingModel.cosAlpha(origin, up, light, Vector3d(2.0, 2.0, 0.0)), 1e-12)
+        assertEquals(1.0, at(light, Vector3d(2.0, 2.0, 0.0)).cosAlpha, 1e-12)
         // Eye straight above: 45 degrees from the mirror ray.
-        assertEquals(sqrt(0.5), LightingModel.cosAlpha(origin, up, light, Vector3d(0.0, 5.0, 0.0)), 1e-12)
+        assertEquals(sqrt(0.5), at(light).cosAlpha, 1e-12)
         // Light behind the face: no highlight.
-        assertEquals(0.0, LightingModel.cosAlpha(origin, up, Vector3d(-1.0, -1.0, 0.0), Vector3d(1.0, -1.0, 0.0)), 0.0)
+        assertEquals(0.0, at(Vector3d(-1.0, -1.0, 0.0), Vector3d(1.0, -1.0, 0.0)).cosAlpha, 0.0)
     }
 
     @Test

@@ -9,8 +9,9 @@ import org.joml.Vector3d
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Test
+import ua.lab4.gles.engine.testing.SeparateFormulas
 
-/** [LightingModel.evaluate] agrees with the model's separate formulas (cosTheta, cosAlpha, attenuation). */
+/** [LightingModel.evaluate] agrees with the cosines written out separately ([SeparateFormulas]) and F(D). */
 class PhongTermsTest {
     @Property(tries = 300)
     fun `every quantity matches the separate formulas`(
@@ -32,8 +33,8 @@ class PhongTermsTest {
         val surface = Vector3f(0.9f, 0.5f, 0.2f)
         val t = LightingModel.evaluate(lighting, point, normal, light, eye, surface, PhongTerms())
         if (point.distance(light) < 1e-3) return
-        assertEquals(LightingModel.cosTheta(point, normal, light), t.cosTheta, 1e-12)
-        assertEquals(LightingModel.cosAlpha(point, normal, light, eye), t.cosAlpha, 1e-12)
+        assertEquals(SeparateFormulas.cosTheta(point, normal, light), t.cosTheta, 1e-12)
+        assertEquals(SeparateFormulas.cosAlpha(point, normal, light, eye), t.cosAlpha, 1e-12)
         assertEquals(t.cosAlpha.pow(p.toDouble()), t.cosAlphaPowP, 1e-12)
         assertEquals(LightingModel.attenuation(point.distance(light), kq.toDouble()), t.attenuation, 1e-12)
         assertEquals(Math.toDegrees(acos(t.normal.dot(t.toLight).coerceIn(-1.0, 1.0))), t.thetaDegrees, 1e-9)
