@@ -97,15 +97,22 @@ object HintText {
         name?.let { words.lines.getValue(it) }
     }
 
-    /** One light: the reading's one template. Several: N and V once (the head), L_j and R_j's terms, the sum. */
+    /**
+     * One light: the reading's one template. Several: N and V once (the head), L_j and R_j's terms, the sum. The
+     * templates' arguments, by name: `probe_reading` θ, α, cosθ, cosᵖα, D, F(D), ambient, diffuse, specular, C;
+     * `probe_reading_light` j, θ…F(D), diffuse, specular; `probe_reading_head` the ambient; `probe_reading_sum` C.
+     */
     private fun probeText(words: HintWords, r: ProbeReading): List<String> {
-        if (r.count == 1) return listOf(fill(words.probeReading, ProbeText.fields(r.first)))
+        if (r.count == 1) {
+            val f = ProbeText.fields(r.first)
+            return listOf(fill(words.probeReading, f.geometry + listOf(f.ambient, f.diffuse, f.specular, f.color)))
+        }
         val w = words.probeLights
         val fields = List(r.count) { ProbeText.fields(r.terms[it]) }
         return ArrayList<String>().apply {
-            add(fill(w.head, listOf(fields[0][AMBIENT])))
+            add(fill(w.head, listOf(fields[0].ambient)))
             for ((j, f) in fields.withIndex()) {
-                add(w.light.format(Locale.ROOT, j + 1, *f.subList(0, AMBIENT).toTypedArray(), f[DIFFUSE], f[SPECULAR]))
+                add(w.light.format(Locale.ROOT, j + 1, *f.geometry.toTypedArray(), f.diffuse, f.specular))
             }
             add(fill(w.sum, listOf(ProbeText.rgb(r.color))))
         }
@@ -113,9 +120,4 @@ object HintText {
 
     private fun fill(template: String, fields: List<String>): String =
         template.format(Locale.ROOT, *fields.toTypedArray())
-
-    /** Where [ProbeText.fields] has the ambient, diffuse and specular terms (θ…F(D) come before). */
-    private const val AMBIENT = 6
-    private const val DIFFUSE = 7
-    private const val SPECULAR = 8
 }

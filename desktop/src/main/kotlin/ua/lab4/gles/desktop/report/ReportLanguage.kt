@@ -1,15 +1,14 @@
 package ua.lab4.gles.desktop.report
 
+import ua.lab4.gles.engine.lighting.ProbeText
+
 /** The report's language: Ukrainian (the default, decimal comma) or English (decimal point). [code] is `--lang`'s. */
 enum class ReportLanguage(val code: String, val decimalComma: Boolean) {
     UK("uk", true),
     EN("en", false);
 
     /** [x] with [digits] decimals and this language's decimal separator (0,50 or 0.50). */
-    fun number(x: Double, digits: Int = 2): String {
-        val s = "%.${digits}f".format(java.util.Locale.ROOT, x)
-        return if (decimalComma) s.replace('.', ',') else s
-    }
+    fun number(x: Double, digits: Int = 2): String = ProbeText.number(x, digits, decimalComma)
 
     /** [x] as TeX: upright, one piece (\mathrm{0,50}), so the equation shows 0,50 without a space after the comma. */
     fun texNumber(x: Double, digits: Int = 2): String = "\\mathrm{${number(x, digits)}}"

@@ -20,13 +20,20 @@ class ProbeTextTest {
 
     @Test
     fun `fields keep their precision and a decimal point`() {
+        val f = ProbeText.fields(terms)
+        assertEquals(listOf("30.0", "12.4", "0.866", "0.012", "2.35", "0.500"), f.geometry)
         assertEquals(
-            listOf(
-                "30.0", "12.4", "0.866", "0.012", "2.35", "0.500",
-                "(0.10, 0.20, 0.30)", "(0.25, 0.50, 0.13)", "(0.00, 0.00, 1.50)", "(0.35, 0.70, 1.93)"
-            ),
-            ProbeText.fields(terms)
+            listOf("(0.10, 0.20, 0.30)", "(0.25, 0.50, 0.13)", "(0.00, 0.00, 1.50)", "(0.35, 0.70, 1.93)"),
+            listOf(f.ambient, f.diffuse, f.specular, f.color)
         )
+        assertEquals(listOf(f.theta, f.alpha, f.cosTheta, f.cosAlphaPowP, f.distance, f.attenuation), f.geometry)
+    }
+
+    @Test
+    fun `the report's Ukrainian gets the same digits with a decimal comma`() {
+        val f = ProbeText.fields(terms, decimalComma = true)
+        assertEquals(listOf("30,0", "12,4", "0,866", "0,012", "2,35", "0,500"), f.geometry)
+        assertEquals("(0,35; 0,70; 1,93)", f.color)
     }
 
     @Test
