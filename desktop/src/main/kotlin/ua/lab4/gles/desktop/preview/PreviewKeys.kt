@@ -34,7 +34,7 @@ class PreviewKeys(private val window: Long, private val lab: LightingLab, privat
             val change = WorkbenchKeys.apply(lab, key) ?: return
             val lights = LightKeys.state(lab)?.let { " ($it)" } ?: ""
             val formula = FormulaText.of(lab.scene.controls, lab.scene.lightCount)
-            println("${ModeKeys.title(lab.mode)}: $change$lights\n$formula")
+            println("${lab.mode.title}: $change$lights\n$formula")
             System.out.flush()
         }
         updateTitle()

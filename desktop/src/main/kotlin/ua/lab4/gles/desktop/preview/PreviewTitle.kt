@@ -17,7 +17,8 @@ object PreviewTitle {
             AdjustTarget.LIGHT_HEIGHT -> "height"
             AdjustTarget.CAMERA_PITCH -> "pitch"
         }
-        return "Lab4_GLES — ${ModeKeys.title(lab.mode)} — $probe$lights$formula — ${ModeKeys.gestures(lab.mode)}; " +
+        val gestures = ModeKeys.gestures(lab.scene.traits)
+        return "Lab4_GLES — ${lab.mode.title} — $probe$lights$formula — $gestures; " +
             "drag in the right edge strip (or right-drag, wheel): $adjusts — keys 1-4: mode, " +
             "${WorkbenchKeys.SUMMARY}, Esc: quit"
     }

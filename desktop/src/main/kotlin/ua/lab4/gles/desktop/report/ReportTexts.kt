@@ -90,13 +90,8 @@ class ReportTexts private constructor(val language: ReportLanguage) {
     val questionsHeading = pick("5 Контрольні запитання", "5 Control questions")
     val appendixHeading = pick("Додаток А Усі вихідні тексти", "Appendix A Every source text")
 
-    /** Each mode's name as the report writes it (the app's English name, in Ukrainian with a translation). */
-    val modes = mapOf(
-        Mode.DIFFUSE to pick("Diffuse lighting (дифузне освітлення)", "Diffuse lighting"),
-        Mode.SPECULAR to pick("Specular lighting (дзеркальне освітлення)", "Specular lighting"),
-        Mode.PYRAMID to pick("Pyramid (піраміда)", "Pyramid"),
-        Mode.NINE_CUBES to pick("Nine Cubes (дев’ять кубів)", "Nine Cubes")
-    )
+    /** Each mode's name as the report writes it: its [Mode.title], in Ukrainian with a translation. */
+    val modes: Map<Mode, String> = Mode.entries.associateWith { pick("${it.title} (${ukrainian(it)})", it.title) }
     val parametersOf = pick("Параметри режиму %s", "Parameters of %s")
     val lightAtEye = pick("у камері", "at the camera")
     val lightPosition = pick("Світло (x; y; z)", "Light (x; y; z)")
@@ -119,6 +114,14 @@ class ReportTexts private constructor(val language: ReportLanguage) {
     fun studentOfGroup(group: String) = groupFormat.format(group)
 
     companion object {
+        /** The translation the Ukrainian report puts after a mode's name. */
+        private fun ukrainian(mode: Mode): String = when (mode) {
+            Mode.DIFFUSE -> "дифузне освітлення"
+            Mode.SPECULAR -> "дзеркальне освітлення"
+            Mode.PYRAMID -> "піраміда"
+            Mode.NINE_CUBES -> "дев’ять кубів"
+        }
+
         private val UK = ReportTexts(ReportLanguage.UK)
         private val EN = ReportTexts(ReportLanguage.EN)
 

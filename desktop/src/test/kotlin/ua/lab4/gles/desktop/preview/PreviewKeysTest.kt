@@ -40,14 +40,17 @@ class PreviewKeysTest {
 
     @Test
     fun `every mode has its own title and says what a drag does`() {
-        val titles = Mode.entries.map(ModeKeys::title)
+        val titles = Mode.entries.map(Mode::title)
         assertEquals(Mode.entries.size, titles.toSet().size, "one title per mode: $titles")
         assertEquals(listOf("Diffuse lighting", "Specular lighting", "Pyramid", "Nine Cubes"), titles)
         for (mode in Mode.entries) {
-            val title = PreviewTitle.of(LightingLab().apply { select(mode) })
+            val lab = LightingLab().apply { select(mode) }
+            val title = PreviewTitle.of(lab)
             val adjusts = if (mode == Mode.NINE_CUBES) "wheel): pitch —" else "wheel): height —"
             assertTrue(title.contains(adjusts), title)
-            assertTrue(title.contains(ModeKeys.gestures(mode)), title)
+            assertTrue(title.startsWith("Lab4_GLES — ${mode.title} — "), title)
+            val gestures = if (mode == Mode.NINE_CUBES) "drag ←→ turn, ↑↓ fly" else "drag: move light"
+            assertTrue(title.contains(ModeKeys.gestures(lab.scene.traits)) && title.contains(gestures), title)
         }
     }
 
