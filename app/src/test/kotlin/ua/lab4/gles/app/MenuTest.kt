@@ -86,7 +86,7 @@ class MenuTest {
                 assertEquals("render mode of ${ui.mode}", expected, view.renderMode)
                 assertEquals(
                     FormulaText.of(view.engine.lab.scenes.getValue(ui.mode).defaultControls) + "\n" +
-                        activity.getString(ui.hint),
+                        activity.getString(ModeUi.gestureHint(view.engine.lab.scenes.getValue(ui.mode).traits.light)),
                     activity.screen.hint.text.toString()
                 )
                 assertEquals(activity.getString(ui.title), activity.title.toString())

@@ -24,7 +24,7 @@ class HintPresenter(
     private val workbench: WorkbenchController
 ) {
     private val words = HintWords(
-        gestures = ModeUi.entries.associate { it.mode to context.getString(it.hint) },
+        gestures = workbench.traits.mapValues { context.getString(ModeUi.gestureHint(it.value.light)) },
         probing = context.getString(R.string.hint_probing),
         probeReading = context.getString(R.string.probe_reading),
         probeLights = ProbeWords(
@@ -93,5 +93,5 @@ class HintPresenter(
         )
     }
 
-    private fun adjustUi(mode: Mode) = AdjustUi.of(workbench.adjustTargets.getValue(mode))
+    private fun adjustUi(mode: Mode) = AdjustUi.of(workbench.traits.getValue(mode).adjusts)
 }

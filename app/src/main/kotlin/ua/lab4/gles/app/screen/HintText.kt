@@ -59,7 +59,8 @@ data class ModelWords(val lines: Map<String, String>)
 /**
  * The hint text as a pure function of [HintState] and [HintWords]: a failure replaces everything; otherwise the
  * formula with its numbers, then (panel open) a line for each model switch not at the assignment's choice, then the
- * probe's numbers, or what probing does, or the mode's gestures, then a note on an odd surface. In landscape with the panel closed (wide lines) the formula's two parts share one line. Any thread.
+ * probe's numbers, or what probing does, or the scene's gestures, then a note on an odd surface. In landscape with
+ * the panel closed (wide lines) the formula's two parts share one line. Any thread.
  */
 object HintText {
     fun of(state: HintState, words: HintWords): String {

@@ -9,9 +9,9 @@ import ua.lab4.gles.app.gl.ProbeReadout
 import ua.lab4.gles.engine.lighting.LightingControls
 import ua.lab4.gles.engine.lighting.LightingPreset
 import ua.lab4.gles.engine.lighting.ProbeReading
-import ua.lab4.gles.engine.scene.AdjustTarget
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
+import ua.lab4.gles.engine.scene.SceneTraits
 
 /**
  * The UI side of the lab: the ONLY UI copy of the mode shown, the probe switch, each mode's [LightingControls] and
@@ -35,8 +35,8 @@ class WorkbenchController(
         for ((mode, scene) in lab.scenes) put(mode, LightsState.of(scene))
     }
 
-    /** What each mode's height control changes (the scene says: [AdjustTarget]), read once like the controls. */
-    val adjustTargets: Map<Mode, AdjustTarget> = lab.scenes.mapValues { it.value.traits.adjusts }
+    /** What each mode's scene allows ([SceneTraits]: its light, lights, what the height control changes), read once. */
+    val traits: Map<Mode, SceneTraits> = lab.scenes.mapValues { it.value.traits }
 
     /** The mode shown. */
     var mode: Mode = lab.mode

@@ -3,9 +3,9 @@ package ua.lab4.gles.desktop.report
 import ua.lab4.gles.engine.scene.Mode
 
 /**
- * The words of a mode's figure in the report's language: the paragraph before it ([lead]: what the mode shows,
- * the figure's number and the mode's formula) and its caption ([caption]: the mode's name, with the Pyramid's
- * moments or Nine Cubes' «before and after» when several screens are shown).
+ * The words of a mode's figure in the report's language, the report's one per-mode table of them: the paragraph
+ * before it ([lead]: what the mode shows, the figure's number and the mode's formula) and its caption ([caption]:
+ * the mode's name, with the Pyramid's moments or Nine Cubes' «before and after» when several screens are shown).
  */
 object ModeTexts {
     /** The lead of [mode]'s figure number [figure] of [count] screens; [formula] its formula's number, if any. */
@@ -50,19 +50,28 @@ object ModeTexts {
         }
     }
 
-    /** The caption of [mode]'s figure, without the note on where its pictures come from. */
+    /**
+     * The caption of [mode]'s figure, without the note on where its pictures come from: the mode's name, and with
+     * several screens what tells them apart (an exhaustive `when`, beside [lead]'s: a new mode chooses its words here).
+     */
     fun caption(mode: Mode, facts: FigureFacts, texts: ReportTexts, language: ReportLanguage): String {
         val name = texts.modes.getValue(mode).substringBefore(" (")
         val files = facts.screens.files
         val times = facts.specs.mapNotNull { it?.time }
-        return when {
-            mode == Mode.PYRAMID && times.size == files.size && files.size > 1 ->
+        val several = files.size > 1
+        return when (mode) {
+            Mode.DIFFUSE, Mode.SPECULAR -> name
+            Mode.PYRAMID -> if (several && times.size == files.size) {
                 "$name: t = " + times.joinToString("; ") { language.number(it, 1) } + " ${texts.seconds}"
+            } else {
+                name
+            }
 
-            mode == Mode.NINE_CUBES && files.size > 1 ->
-                if (language == ReportLanguage.UK) "$name: до і після польоту" else "$name: before and after a flight"
-
-            else -> name
+            Mode.NINE_CUBES -> when {
+                !several -> name
+                language == ReportLanguage.UK -> "$name: до і після польоту"
+                else -> "$name: before and after a flight"
+            }
         }
     }
 }

@@ -53,6 +53,8 @@ class FigureCaptionsTest {
         assertEquals(4, simulated.size, "the menu, Pyramid, Nine Cubes and the probe figure: $captions")
         assertTrue(captions.any { it.matches(Regex("Рисунок \\d+ – Diffuse lighting")) }, "the student's: $captions")
         assertTrue(captions.any { it.matches(Regex("Рисунок \\d+ – Specular lighting")) }, "the mapped: $captions")
+        assertTrue(captions.any { it.contains(Regex("– Pyramid: t = \\d,\\d; ")) }, "the moments: $captions")
+        assertTrue(captions.any { it.contains("– Nine Cubes: до і після польоту") }, "the flight: $captions")
         assertTrue(docx.texts(docx.document).contains("Зонд у точці відблиску піраміди"), "the probe table is back")
         assertFalse(captions.any { it.contains(texts.ownAppShot.trim()) }, "no JSON beside these: not the app's shots")
     }
