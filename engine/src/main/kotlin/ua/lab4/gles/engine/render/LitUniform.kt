@@ -6,9 +6,9 @@ import ua.lab4.gles.engine.lighting.LightingVariant
  * The one list of a [LitProgram]'s uniforms past the camera's ([CameraProgram.CAMERA_UNIFORMS]): each entry's GLSL
  * name (lighting.glsl, lit.vert) and which variants declare it. The program looks up exactly these names at link
  * time and sends only these values: an entry a variant's shader does not use fails at link time (ShaderProgram
- * names it), but a uniform the shader declares and this list lacks is not caught here (it stays 0). The light
- * entries are one pair per light up to LightingVariant.MAX_LIGHTS (LitUniformTest). A vec3 entry's [UniformCache]
- * slot is its [slot] among the vec3s, a float's among the floats.
+ * names it); a uniform the shaders declare and this list lacks would link and stay 0, so ShaderNamesTest holds the
+ * two equal both ways. The light entries are one pair per light up to LightingVariant.MAX_LIGHTS (ShaderNamesTest).
+ * A vec3 entry's [UniformCache] slot is its [slot] among the vec3s, a float's among the floats.
  */
 internal enum class LitUniform(val glslName: String, val kind: Kind, val declaredIn: (LightingVariant) -> Boolean) {
     NORMAL_MATRIX("uNormalMatrix", Kind.MAT3, { true }),

@@ -149,7 +149,7 @@ internal class PointProgram(gl: Gl, pointPixels: Float, private val marker: Mesh
 
         /**
          * Radius of the foot mark's disc as a part of the point size: point.frag discards past [DISC] of the
-         * point's half size (0.55: the axis pixels always stay; PointShaderTest keeps the two equal).
+         * point's half size (0.55: the axis pixels always stay; ShaderNamesTest keeps the two equal).
          */
         internal const val DISC = 0.55f
         private const val FOOT_RADIUS = 0.5f * DISC
