@@ -7,8 +7,8 @@ import org.junit.jupiter.api.Assertions.assertFalse
 import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
-import ua.lab4.gles.cli.Cli
 import picocli.CommandLine
+import ua.lab4.gles.cli.Cli
 import ua.lab4.gles.desktop.shots.ExtraLight
 import ua.lab4.gles.desktop.shots.LightOptions
 import ua.lab4.gles.desktop.shots.ShotsCommand

@@ -50,7 +50,7 @@ object LightKeys {
         return if (lab.removeLight()) "light $n removed" else "light 1 stays"
     }
 
-    /** L: light [j]'s next swatch; Y/H: its I up/down by 0.1, stopped at 0-5. */
+    /** L: light [j]'s next swatch; Y/H: its I up/down by 0.1, stopped at the ends of I's range (Coefficient). */
     private fun edit(lab: LightingLab, j: Int, key: Int): String {
         val s = lab.scene
         val hue = if (key == GLFW_KEY_L) {

@@ -61,6 +61,7 @@ object ModeTexts {
         val several = files.size > 1
         return when (mode) {
             Mode.DIFFUSE, Mode.SPECULAR -> name
+
             Mode.PYRAMID -> if (several && times.size == files.size) {
                 "$name: t = " + times.joinToString("; ") { language.number(it, 1) } + " ${texts.seconds}"
             } else {

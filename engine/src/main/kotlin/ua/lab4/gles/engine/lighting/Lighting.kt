@@ -21,7 +21,9 @@ public data class Lighting(
     val ambientColor: Vector3fc = Vector3f(1f)
 ) {
     init {
-        require(ka >= 0f && kd >= 0f && ks >= 0f && shininess >= Coefficient.SHININESS.min && attenuation >= 0f) { "bad coefficients: $this" }
+        require(ka >= 0f && kd >= 0f && ks >= 0f && shininess >= Coefficient.SHININESS.min && attenuation >= 0f) {
+            "bad coefficients: $this"
+        }
     }
 
     /**
