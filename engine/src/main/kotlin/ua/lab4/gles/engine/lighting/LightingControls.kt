@@ -93,31 +93,11 @@ public data class LightingControls(
         )
     }
 
-    /**
-     * This set as floats (saved across rotation and process death); [fromFloats] reads it back. The first
-     * [OLD_FLOATS] are the layout saved before the options existed; the options follow as their indices in
-     * [ModelOption.values], in [ModelOption.ALL]'s order.
-     */
-    public fun toFloats(): FloatArray = floatArrayOf(
-        ka, kd, ks, shininess, kq, intensity,
-        ambientOn.bit(), diffuseOn.bit(), specularOn.bit(), attenuationOn.bit(),
-        lightColor.x(), lightColor.y(), lightColor.z(),
-        if (surfaceColor == null) 0f else 1f,
-        surfaceColor?.x() ?: 0f, surfaceColor?.y() ?: 0f, surfaceColor?.z() ?: 0f,
-        ambientFollowsLight.bit(),
-        *FloatArray(ModelOption.ALL.size) { ModelOption.ALL[it].values.indexOf(options.values[it]).toFloat() }
-    )
-
     public companion object {
         public const val MIN_SHININESS: Float = 1f
         public const val MAX_SHININESS: Float = 1000f
         public const val MAX_KQ: Float = 2f
         public const val MAX_INTENSITY: Float = 5f
-        private const val OLD_FLOATS = 18
-
-        /** The options the first layout with options saved (reflection, shading, ambient): 21 floats. */
-        private const val FIRST_OPTIONS = 3
-
         public val WHITE: Vector3fc = Vector3f(1f)
 
         /**
@@ -145,35 +125,6 @@ public data class LightingControls(
             )
         }
 
-        /**
-         * Reads [toFloats]'s output, or an older layout: 18 floats (no options) or fewer options than there are now
-         * (those missing at their defaults); null when it has another size, a value out of range, or an option that is
-         * not an index of its values.
-         */
-        public fun fromFloats(f: FloatArray): LightingControls? {
-            val saved = f.size - OLD_FLOATS
-            if (saved != 0 && saved !in FIRST_OPTIONS..ModelOption.ALL.size) return null
-            var options = ModelChoices.DEFAULT
-            for (i in 0 until saved) {
-                options =
-                    options.with(option(f[OLD_FLOATS + i], ModelOption.ALL[i]) ?: return null)
-            }
-            return runCatching {
-                LightingControls(
-                    ka = f[0], kd = f[1], ks = f[2], shininess = f[3], kq = f[4], intensity = f[5],
-                    ambientOn = f[6] == 1f, diffuseOn = f[7] == 1f, specularOn = f[8] == 1f, attenuationOn = f[9] == 1f,
-                    lightColor = Vector3f(f[10], f[11], f[12]),
-                    surfaceColor = if (f[13] == 1f) Vector3f(f[14], f[15], f[16]) else null,
-                    ambientFollowsLight = f[17] == 1f,
-                    options = options
-                )
-            }.getOrNull()
-        }
-
-        /** The value of [option] whose index [x] is exactly, or null. */
-        private fun option(x: Float, option: ModelOption<*>): ShaderOption? =
-            x.toInt().takeIf { it.toFloat() == x && it in option.values.indices }?.let { option.values[it] }
-
         private const val DORMANT_KD = 0.4f
         private const val DORMANT_KS = 0.3f
         private const val DORMANT_SHININESS = 200f
@@ -183,7 +134,5 @@ public data class LightingControls(
 
         /** Whether every channel of [rgb] is 0-1: a light or surface colour the controls take. */
         public fun isColor(rgb: Vector3fc): Boolean = isChannel(rgb.x()) && isChannel(rgb.y()) && isChannel(rgb.z())
-
-        private fun Boolean.bit() = if (this) 1f else 0f
     }
 }

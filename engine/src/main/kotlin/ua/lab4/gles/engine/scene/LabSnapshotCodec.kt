@@ -1,13 +1,17 @@
 package ua.lab4.gles.engine.scene
 
 import java.util.Locale
+import ua.lab4.gles.engine.lighting.LightingControls
 
 /**
- * The one encoding of a [LabSnapshot], as flat named values: `mode` (a [Mode] name), `scene.<MODE>`,
- * `controls.<MODE>` and `probe.<MODE>` (float arrays, modes missing from the snapshot left out) and `probing`.
- * [write] puts them into any key-value store ([Sink]: the app's Bundle), [read] gets them back ([Source]: the
- * Bundle, or a JSON object read by the screen composer); [json] is the same entries as one JSON object (the phone
- * screens' spec). Reading garbage gives null (no mode) or is bounded later by [LightingLab.restore].
+ * The one encoding of a [LabSnapshot], as flat named values: `mode` (a [Mode] name), `scene.<MODE>` and
+ * `probe.<MODE>` (float arrays), the workbench controls by name under `controls.<MODE>.` (`controls.PYRAMID.ka`,
+ * ..., `controls.PYRAMID.reflection` = `blinn`: [SavedControls]) and `probing`; modes missing from the snapshot are
+ * left out. [write] puts them into any key-value store ([Sink]: the app's Bundle), [read] gets them back ([Source]:
+ * the Bundle, or a JSON object read by the screen composer and the report); [json] is the same entries as one JSON
+ * object (the phone screens' spec). [read] also takes the positional float arrays under `controls.<MODE>` that the
+ * app saved up to 2026-12-24 ([LegacyControls]). Reading garbage gives null (no mode), null controls for a mode (its
+ * defaults, [LabSnapshot.applyTo]), or is bounded later by [LightingLab.restore].
  */
 public object LabSnapshotCodec {
     public const val MODE: String = "mode"
@@ -20,6 +24,8 @@ public object LabSnapshotCodec {
     public interface Sink {
         public fun putString(key: String, value: String)
 
+        public fun putFloat(key: String, value: Float)
+
         public fun putFloats(key: String, value: FloatArray)
 
         public fun putBoolean(key: String, value: Boolean)
@@ -28,6 +34,8 @@ public object LabSnapshotCodec {
     /** Where [read] gets them; null for a key that is not there. */
     public interface Source {
         public fun string(key: String): String?
+
+        public fun float(key: String): Float?
 
         public fun floats(key: String): FloatArray?
 
@@ -38,7 +46,7 @@ public object LabSnapshotCodec {
     public fun write(snapshot: LabSnapshot, sink: Sink) {
         sink.putString(MODE, snapshot.mode.name)
         for ((mode, state) in snapshot.sceneStates) sink.putFloats(SCENE + mode.name, state)
-        for ((mode, state) in snapshot.controls) sink.putFloats(CONTROLS + mode.name, state)
+        for ((mode, state) in snapshot.controls) state?.let { SavedControls.write(it, controls(mode), sink) }
         for ((mode, state) in snapshot.probes) sink.putFloats(PROBE + mode.name, state)
         sink.putBoolean(PROBING, snapshot.probing)
     }
@@ -49,8 +57,21 @@ public object LabSnapshotCodec {
         val mode = Mode.entries.firstOrNull { it.name == name } ?: return null
         fun arrays(prefix: String) = Mode.entries.mapNotNull { m -> source.floats(prefix + m.name)?.let { m to it } }
             .toMap()
-        return LabSnapshot(mode, arrays(SCENE), arrays(CONTROLS), arrays(PROBE), source.boolean(PROBING) ?: false)
+        return LabSnapshot(mode, arrays(SCENE), controls(source), arrays(PROBE), source.boolean(PROBING) ?: false)
     }
+
+    /** Each mode's controls in [source]: today's named entries or a legacy array; null for one that does not read. */
+    private fun controls(source: Source): Map<Mode, LightingControls?> = Mode.entries.mapNotNull { m ->
+        val legacy = source.floats(CONTROLS + m.name)
+        when {
+            legacy != null -> m to LegacyControls.read(legacy)
+            SavedControls.present(source, controls(m)) -> m to SavedControls.read(source, controls(m))
+            else -> null
+        }
+    }.toMap()
+
+    /** The prefix of [mode]'s named controls: `controls.<MODE>.`. */
+    private fun controls(mode: Mode) = CONTROLS + mode.name + "."
 
     /**
      * [snapshot] as one JSON object of the same entries, keys in [write]'s order, floats as Kotlin prints them
@@ -63,6 +84,10 @@ public object LabSnapshotCodec {
             object : Sink {
                 override fun putString(key: String, value: String) {
                     lines += "\"$key\": \"$value\""
+                }
+
+                override fun putFloat(key: String, value: Float) {
+                    lines += "\"$key\": " + number(value)
                 }
 
                 override fun putFloats(key: String, value: FloatArray) {

@@ -2,7 +2,6 @@ package ua.lab4.gles.engine.lighting
 
 import org.joml.Vector3f
 import org.junit.jupiter.api.Assertions.assertEquals
-import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.assertThrows
@@ -77,24 +76,6 @@ class LightingControlsTest {
             val e = assertThrows<IllegalArgumentException> { bad() }
             assertTrue(e.message!!.isNotBlank())
         }
-    }
-
-    @Test
-    fun `floats round-trip, garbage reads as null`() {
-        val c = LightingControls.of(Lighting.SPECULAR).copy(
-            ka = 0.1f,
-            diffuseOn = true,
-            surfaceColor = Vector3f(1f, 1f, 0f),
-            lightColor = Vector3f(0f, 1f, 1f)
-        )
-        assertEquals(c, LightingControls.fromFloats(c.toFloats()))
-        assertEquals(
-            LightingControls.of(Lighting.NINE_CUBES),
-            LightingControls.fromFloats(LightingControls.of(Lighting.NINE_CUBES).toFloats())
-        )
-        assertNull(LightingControls.fromFloats(FloatArray(3)))
-        assertNull(LightingControls.fromFloats(c.toFloats().also { it[0] = Float.NaN }))
-        assertNull(LightingControls.fromFloats(c.toFloats().also { it[3] = 0f }), "p below 1")
     }
 
     @Test

@@ -6,9 +6,7 @@ import net.jqwik.api.Property
 import net.jqwik.api.constraints.FloatRange
 import org.joml.Vector3d
 import org.joml.Vector3f
-import org.junit.jupiter.api.Assertions.assertArrayEquals
 import org.junit.jupiter.api.Assertions.assertEquals
-import org.junit.jupiter.api.Assertions.assertNull
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 
@@ -115,25 +113,5 @@ class LightingOptionsTest {
         assertEquals(16, LightingVariant.ALL.size, "4 + 4 + 8 programs a switch can reach")
         val pyramid = LightingControls.of(Lighting.PYRAMID).with(ShadingRate.PER_VERTEX)
         assertEquals(ShadingRate.PER_VERTEX, pyramid.toLighting().variant.shading)
-    }
-
-    @Test
-    fun `the options round-trip through the saved floats, old snapshots read with the defaults, garbage is refused`() {
-        val set = LightingControls.of(Lighting.PYRAMID)
-            .with(ReflectionModel.BLINN_PHONG).with(ShadingRate.PER_VERTEX).with(AmbientPlacement.OUTSIDE_F)
-        assertEquals(set, LightingControls.fromFloats(set.toFloats()))
-        val old = set.toFloats().copyOf(18)
-        val read = LightingControls.fromFloats(old)!!
-        assertEquals(ReflectionModel.PHONG, read.reflection)
-        assertEquals(ShadingRate.PER_FRAGMENT, read.shading)
-        assertEquals(AmbientPlacement.INSIDE_F, read.ambientPlacement)
-        assertArrayEquals(old, read.toFloats().copyOf(18))
-        for (bad in listOf(2f, -1f, 0.5f, Float.NaN, Float.POSITIVE_INFINITY)) {
-            for (slot in 18..20) {
-                val f = set.toFloats().also { it[slot] = bad }
-                assertNull(LightingControls.fromFloats(f), "option $slot = $bad")
-            }
-        }
-        assertNull(LightingControls.fromFloats(set.toFloats().copyOf(19)))
     }
 }

@@ -5,13 +5,16 @@ import org.junit.jupiter.api.Assertions.assertEquals
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.camera.CoveredEdges
+import ua.lab4.gles.engine.lighting.ModelOption
 
 /**
  * The phone screens' JSON has one writer: [ScreenRecord.json] gives back a committed `./lab4 screens` file byte for
- * byte from the values written in it (so regenerating docs/screens changes nothing), and stays JSON for odd input.
+ * byte from the values written in it but the controls, which the committed files (written before 2026-12-25) hold
+ * as positional arrays and the writer now names (regenerating docs/screens rewrites only those lines), and stays
+ * JSON for odd input.
  */
 class ScreenRecordTest {
-    /** The controls' last three floats: Phong, per fragment, ambient inside F(D) (the option ordinals). */
+    /** The controls' last three floats in the committed layout: Phong, per fragment, ambient inside F(D). */
     private val o = floatArrayOf(0f, 0f, 0f)
 
     private val repo = listOf(File(".."), File(".")).first { File(it, "docs/screens").isDirectory }
@@ -26,13 +29,13 @@ class ScreenRecordTest {
         ),
         mapOf(
             Mode.DIFFUSE to
-                floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o,
+                legacy(floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
             Mode.SPECULAR to
-                floatArrayOf(0.3f, 0.4f, 0.7f, 200f, 1f, 1f, 1f, 0f, 1f, 0f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o,
+                legacy(floatArrayOf(0.3f, 0.4f, 0.7f, 200f, 1f, 1f, 1f, 0f, 1f, 0f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
             Mode.PYRAMID to
-                floatArrayOf(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o,
+                legacy(floatArrayOf(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
             Mode.NINE_CUBES to
-                floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 0.1f, 2.8f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 1f) + o
+                legacy(floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 0.1f, 2.8f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 1f) + o)
         ),
         mapOf(
             Mode.DIFFUSE to floatArrayOf(),
@@ -66,10 +69,21 @@ class ScreenRecordTest {
         snapshot = snapshot
     )
 
+    private fun legacy(floats: FloatArray) = checkNotNull(LegacyControls.read(floats))
+
     @Test
-    fun `the committed workbench screen's JSON comes back byte for byte`() {
+    fun `the committed workbench screen's JSON comes back byte for byte but its controls, now named`() {
         val committed = File(repo, "docs/screens/report/workbench-1-uk.json").readText()
-        assertEquals(committed, record.json())
+        val positional = Regex("\n {4}\"controls\\.([A-Z_]+)\": \\[([^]]*)],")
+        val named = Regex("\n {4}\"controls\\.[A-Z_]+\\.\\w+\": [^\n]*,")
+        val json = record.json()
+        assertEquals(committed.replace(positional, ""), json.replace(named, ""))
+        val saved = positional.findAll(committed).associate { m ->
+            Mode.valueOf(m.groupValues[1]) to legacy(m.groupValues[2].split(", ").map { it.toFloat() }.toFloatArray())
+        }
+        assertEquals(snapshot.controls, saved)
+        val perMode = SavedControls.FIELDS.size - 1 + ModelOption.ALL.size
+        assertEquals(4 * perMode, named.findAll(json).count(), "every field but the surface colour, every option")
     }
 
     @Test

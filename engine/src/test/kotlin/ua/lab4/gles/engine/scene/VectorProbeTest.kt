@@ -141,7 +141,7 @@ class VectorProbeTest {
         )
 
         val garbage = snapshot.copy(
-            controls = mapOf(Mode.PYRAMID to floatArrayOf(1f, Float.NaN)),
+            controls = mapOf(Mode.PYRAMID to null),
             probes = mapOf(Mode.PYRAMID to floatArrayOf(99f, 0f, 0f, 0f, 0f, 1f, 0f))
         )
         val safe = LightingLab().apply { restore(garbage) }
