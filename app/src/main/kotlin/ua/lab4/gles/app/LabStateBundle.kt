@@ -10,8 +10,9 @@ import ua.lab4.gles.engine.scene.LightingLab
  * Saves a [LabSnapshot] (scenes, workbench controls, probes, the probe switch), the animation time (Double seconds) and
  * whether the workbench panel is open into a Bundle and reads them back (rotation, process death): the one home of the
  * activity's saved state. The snapshot's entries are the engine's [LabSnapshotCodec] ones, each key prefixed with
- * `lab4.`; the app's own two keys are `lab4.ui.*`, which no codec key is. Garbage read back is bounded by the engine
- * (AnimationClock.restore, Scene.restoreState).
+ * `lab4.` (the controls by name, `lab4.controls.PYRAMID.ka`; a Bundle saved before 2026-12-25 holds them as one
+ * float array a mode, which the codec still reads); the app's own two keys are `lab4.ui.*`, which no codec key is.
+ * Garbage read back is bounded by the engine (AnimationClock.restore, Scene.restoreState, the codec's null controls).
  */
 object LabStateBundle {
     private const val PREFIX = "lab4."
@@ -28,6 +29,8 @@ object LabStateBundle {
             snapshot,
             object : LabSnapshotCodec.Sink {
                 override fun putString(key: String, value: String) = bundle.putString(PREFIX + key, value)
+
+                override fun putFloat(key: String, value: Float) = bundle.putFloat(PREFIX + key, value)
 
                 override fun putFloats(key: String, value: FloatArray) = bundle.putFloatArray(PREFIX + key, value)
 
@@ -51,6 +54,10 @@ object LabStateBundle {
         val snapshot = LabSnapshotCodec.read(
             object : LabSnapshotCodec.Source {
                 override fun string(key: String): String? = bundle.getString(PREFIX + key)
+
+                // Another kind under the key reads as NaN, which no control takes: the mode's defaults.
+                override fun float(key: String): Float? =
+                    if (bundle.containsKey(PREFIX + key)) bundle.getFloat(PREFIX + key, Float.NaN) else null
 
                 override fun floats(key: String): FloatArray? = bundle.getFloatArray(PREFIX + key)
 

@@ -196,6 +196,8 @@ class ReportShotTest {
     private fun source(o: JSONObject) = object : LabSnapshotCodec.Source {
         override fun string(key: String): String? = if (o.has(key)) o.getString(key) else null
 
+        override fun float(key: String): Float? = if (o.has(key)) o.optDouble(key).toFloat() else null
+
         override fun floats(key: String): FloatArray? =
             o.optJSONArray(key)?.let { a -> FloatArray(a.length()) { a.getDouble(it).toFloat() } }
 
@@ -205,9 +207,9 @@ class ReportShotTest {
     private fun assertSameSnapshot(expected: LabSnapshot, actual: LabSnapshot) {
         assertEquals(expected.mode, actual.mode)
         assertEquals(expected.probing, actual.probing)
+        assertEquals(expected.controls, actual.controls)
         for ((name, pick) in listOf<Pair<String, (LabSnapshot) -> Map<Mode, FloatArray>>>(
             "scene" to { it.sceneStates },
-            "controls" to { it.controls },
             "probe" to { it.probes }
         )) {
             assertEquals(name, pick(expected).keys, pick(actual).keys)

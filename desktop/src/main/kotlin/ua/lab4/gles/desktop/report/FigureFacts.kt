@@ -2,7 +2,7 @@ package ua.lab4.gles.desktop.report
 
 import java.io.File
 import ua.lab4.gles.desktop.report.ScreenSet.Screens
-import ua.lab4.gles.engine.lighting.LightingControls
+import ua.lab4.gles.desktop.screens.ScreenSpec
 import ua.lab4.gles.engine.scene.Mode
 
 /**
@@ -62,9 +62,8 @@ class FigureFacts private constructor(val screens: Screens, val specs: List<Scre
             val controls = spec.snapshot.controls[mode]
             // A light at the camera (Nine Cubes): the state is the flown camera, which the table does not state.
             val placed = scene.traits.lightAtCamera || (state != null && scene.saveState().contentEquals(state))
-            // The controls as the lab read them (an older app's 18 floats come back with the options' defaults).
-            val read = controls?.let { LightingControls.fromFloats(it) }
-            return placed && read != null && scene.controls.toFloats().contentEquals(read.toFloats())
+            // The controls as the codec read them (null when they did not read: the lab shows the mode's defaults).
+            return placed && controls != null && scene.controls == controls
         }
 
         private fun committed(json: File): ScreenSpec = try {

@@ -9,6 +9,7 @@ import java.awt.geom.AffineTransform
 import java.awt.image.BufferedImage
 import java.io.File
 import org.joml.Vector3f
+import ua.lab4.gles.desktop.screens.ScreenSpec
 import ua.lab4.gles.engine.input.ScreenRay
 import ua.lab4.gles.engine.lighting.PhongTerms
 import ua.lab4.gles.engine.render.LightingRenderer

@@ -5,6 +5,7 @@ package ua.lab4.gles.desktop.report
 import java.io.File
 import javax.imageio.ImageIO
 import kotlin.system.exitProcess
+import ua.lab4.gles.desktop.screens.ScreenSpec
 
 /**
  * `./lab4 report --make-screens`, step 3 of 3: in DIR (the composed report screens), writes the letters N, L, R, V

@@ -16,6 +16,8 @@ import ua.lab4.gles.engine.scene.LabSnapshotCodec
 class SnapshotJson(private val json: JsonObject) : LabSnapshotCodec.Source {
     override fun string(key: String): String? = json.get(key)?.primitive()?.takeIf { it.isString }?.asString
 
+    override fun float(key: String): Float? = json.get(key)?.primitive()?.takeIf { it.isNumber }?.asFloat
+
     override fun floats(key: String): FloatArray? {
         val array = json.get(key)?.takeIf { it.isJsonArray }?.asJsonArray ?: return null
         val numbers = array.map { it.primitive()?.takeIf { p -> p.isNumber } ?: return null }

@@ -61,12 +61,7 @@ class PreviewKeysTest {
             val lab = LightingLab().apply { select(mode) }
             val before = lab.snapshot()
             assertNull(WorkbenchKeys.apply(lab, GLFW_KEY_M))
-            assertEquals(
-                before.controls.mapValues {
-                    it.value.toList()
-                },
-                lab.snapshot().controls.mapValues { it.value.toList() }
-            )
+            assertEquals(before.controls, lab.snapshot().controls)
         }
     }
 

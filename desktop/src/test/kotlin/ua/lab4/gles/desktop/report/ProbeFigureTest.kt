@@ -9,6 +9,7 @@ import org.junit.jupiter.api.Assertions.assertThrows
 import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import org.junit.jupiter.api.io.TempDir
+import ua.lab4.gles.desktop.screens.ScreenSpec
 
 /**
  * The probe figure's committed screens (docs/screens/report/workbench-1*.json, PhoneScreen.save: the lab's state

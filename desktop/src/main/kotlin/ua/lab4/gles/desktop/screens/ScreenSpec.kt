@@ -1,29 +1,33 @@
-package ua.lab4.gles.desktop.report
+package ua.lab4.gles.desktop.screens
 
 import com.google.gson.JsonElement
 import com.google.gson.JsonObject
 import com.google.gson.JsonParseException
 import com.google.gson.JsonParser
 import java.io.File
-import ua.lab4.gles.desktop.screens.SnapshotJson
 import ua.lab4.gles.engine.scene.LabSnapshot
 import ua.lab4.gles.engine.scene.LightingLab
 import ua.lab4.gles.engine.scene.Mode
 
 /**
  * What a phone screen's JSON says — a composed screen's (PhoneScreen.save) or the app's own report shot, the same
- * shape: the mode, the GL view's rectangle, what the UI covers, the Pyramid's time, the density and the lab's
- * `"snapshot"` (read through the engine's LabSnapshotCodec, [SnapshotJson]). [read] checks every value it uses and
- * throws [Invalid] with one line for a file that does not parse or holds a wrong type, a non-finite or an absurd
- * number; what passes is bounded further by [LightingLab.restore]. [lab] rebuilds that state on the CPU (no GL): the
- * same view, scene and probe the frame was drawn with, for the probe's numbers, the arrows' places and the table.
+ * shape (the engine's ScreenRecord): the mode, the GL view's rectangle, what the UI covers, the light point's size,
+ * the Pyramid's time, the density and the lab's `"snapshot"` (read through the engine's LabSnapshotCodec,
+ * [SnapshotJson]). The one reader of that JSON, for the screen composer ([composeScreens]) and the report: [read]
+ * checks every value it uses and throws [Invalid] with one line for a file that does not parse or holds a wrong
+ * type, a non-finite or an absurd number; what passes is bounded further by [LightingLab.restore]. [lab] rebuilds
+ * that state on the CPU (no GL): the same view, scene and probe the frame was drawn with, for the probe's numbers,
+ * the arrows' places and the table.
  */
 class ScreenSpec private constructor(
     val mode: Mode,
     val time: Double,
     /** The GL view's rectangle in the screen: x, y, width, height (pixels). */
     val glRect: List<Int>,
-    private val covered: List<Float>,
+    /** What the UI covers of the GL view at its right and bottom edges (pixels): the lab's `cover`. */
+    val covered: List<Float>,
+    /** The light point's size the GL view drew, pixels. */
+    val lightPointPixels: Float,
     /** Pixels per dp of the screen. */
     val density: Float,
     val snapshot: LabSnapshot
@@ -72,12 +76,14 @@ class ScreenSpec private constructor(
                 throw Invalid("\"glRect\" is not a rectangle on a screen: $rect")
             }
             val covered = json.numbers("covered", 2).map { it.toFloat() }
+            val point = json.numbers("lightPointPixels", 1).single().toFloat()
+            if (point !in 0f..MAX_PIXELS.toFloat()) throw Invalid("\"lightPointPixels\" out of range: $point")
             val time = json.numbers("time", 1).single()
             if (time !in 0.0..MAX_SECONDS) throw Invalid("\"time\" out of range: $time")
             val density = json.numbers("density", 1).single().toFloat()
             if (density !in 0.1f..20f) throw Invalid("\"density\" out of range: $density")
             val snapshot = SnapshotJson.read(json) ?: throw Invalid("no \"snapshot\" with a known mode")
-            return ScreenSpec(mode, time, rect, covered, density, snapshot)
+            return ScreenSpec(mode, time, rect, covered, point, density, snapshot)
         }
 
         private fun JsonObject.string(key: String): String? =
