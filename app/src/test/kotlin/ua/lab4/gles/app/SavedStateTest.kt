@@ -84,7 +84,8 @@ class SavedStateTest {
         val view = controller.get().glView!!
         val lab = view.engine.lab
         val (pyramid, diffuse, specular) = view.onGlThread {
-            Triple(lab.scene.controls, lab.scenes.getValue(Mode.DIFFUSE).controls, lab.scenes.getValue(Mode.SPECULAR))
+            val s = lab.scenes
+            Triple(lab.scene.controls, s.getValue(Mode.DIFFUSE).controls, s.getValue(Mode.SPECULAR))
         }
         val on = LightingControls(
             ka = 0.3f, kd = 0.4f, ks = 0.3f, shininess = 200f, kq = 0.2f, intensity = 2f,

@@ -188,7 +188,7 @@ class WorkbenchTest {
         assertTrue(second.panelOpen)
         assertEquals(View.VISIBLE, second.workbench!!.panel.visibility)
         for (mode in Mode.entries) {
-            assertArrayEquals("$mode controls", expected.controls.getValue(mode), restored.controls.getValue(mode), 0f)
+            assertEquals("$mode controls", expected.controls.getValue(mode), restored.controls.getValue(mode))
             assertArrayEquals("$mode probe", expected.probes.getValue(mode), restored.probes.getValue(mode), 1e-6f)
         }
         assertNotEquals(

@@ -27,7 +27,9 @@ internal object LegacyControls {
     fun read(f: FloatArray): LightingControls? {
         if (f.size != OLD_FLOATS && f.size != OLD_FLOATS + OPTIONS.size) return null
         var options = ModelChoices.DEFAULT
-        for (i in 0 until f.size - OLD_FLOATS) options = options.with(option(f[OLD_FLOATS + i], OPTIONS[i]) ?: return null)
+        for (i in 0 until f.size - OLD_FLOATS) {
+            options = options.with(option(f[OLD_FLOATS + i], OPTIONS[i]) ?: return null)
+        }
         return runCatching {
             LightingControls(
                 ka = f[0], kd = f[1], ks = f[2], shininess = f[3], kq = f[4], intensity = f[5],

@@ -24,10 +24,10 @@ internal object SavedControls {
     private const val SURFACE_COLOR = "surfaceColor"
     private const val AMBIENT_FOLLOWS = "ambientFollowsLight"
 
-    /** Every name but the options' ids, which must differ from them (LabSnapshotCodecTest checks), in [write]'s order. */
+    /** Every name but the options' ids, which must differ from them (SavedControlsTest checks), in [write]'s order. */
     val FIELDS: List<String> = COEFFICIENTS + SWITCHES + listOf(LIGHT_COLOR, SURFACE_COLOR, AMBIENT_FOLLOWS)
 
-    /** Writes [c]'s entries, each key [prefix] + its name, in [FIELDS]' order, then the options' in [ModelOption.ALL]'s. */
+    /** Writes [c]'s entries, each key [prefix] + its name, in [FIELDS]' order, then [ModelOption.ALL]'s. */
     fun write(c: LightingControls, prefix: String, sink: LabSnapshotCodec.Sink) {
         val k = floatArrayOf(c.ka, c.kd, c.ks, c.shininess, c.kq, c.intensity)
         COEFFICIENTS.forEachIndexed { i, name -> sink.putFloat(prefix + name, k[i]) }

@@ -59,7 +59,8 @@ class LabSnapshotCodecTest {
         val controls = changedLab().scene.controls
         val store = MapStore()
         SavedControls.write(controls, "controls.PYRAMID.", store)
-        store.putFloats("controls.DIFFUSE", floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f))
+        val diffuse = floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f)
+        store.putFloats("controls.DIFFUSE", diffuse)
         store.putFloats("controls.SPECULAR", floatArrayOf(1f, Float.NaN))
         store.putString("controls.NINE_CUBES.ka", "0.3")
         store.putString("mode", "PYRAMID")

@@ -59,7 +59,10 @@ class SavedLayoutsTest {
         val named = Regex("\n {2}\"controls\\.[A-Z_]+\\.\\w+\": [^\n]*,")
         assertEquals(4, positional.findAll(today).count())
         assertEquals(0, positional.findAll(again).count())
-        assertEquals(today.replace(startView, "").replace(positional, ""), again.replace(startView, "").replace(named, ""))
+        assertEquals(
+            today.replace(startView, "").replace(positional, ""),
+            again.replace(startView, "").replace(named, "")
+        )
         val read = checkNotNull(LabSnapshotCodec.read(parse(again)))
         for (m in Mode.entries) assertEquals(lab.scenes.getValue(m).controls, read.controls[m], "$m")
     }
@@ -99,7 +102,9 @@ class SavedLayoutsTest {
         assertNull(LegacyControls.read(todays.copyOf().also { it[0] = Float.NaN }), "Ka NaN")
         assertNull(LegacyControls.read(todays.copyOf().also { it[3] = 0f }), "p below 1")
         for (bad in listOf(2f, -1f, 0.5f, Float.NaN, Float.POSITIVE_INFINITY)) {
-            for (slot in 18..20) assertNull(LegacyControls.read(todays.copyOf().also { it[slot] = bad }), "$slot = $bad")
+            for (slot in 18..20) {
+                assertNull(LegacyControls.read(todays.copyOf().also { it[slot] = bad }), "$slot = $bad")
+            }
         }
     }
 

@@ -29,13 +29,13 @@ class ScreenRecordTest {
         ),
         mapOf(
             Mode.DIFFUSE to
-                legacy(floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
+                legacy(0.3f, 0.7f, 0.3f, 200f, 1f, 1f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f),
             Mode.SPECULAR to
-                legacy(floatArrayOf(0.3f, 0.4f, 0.7f, 200f, 1f, 1f, 1f, 0f, 1f, 0f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
+                legacy(0.3f, 0.4f, 0.7f, 200f, 1f, 1f, 1f, 0f, 1f, 0f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f),
             Mode.PYRAMID to
-                legacy(floatArrayOf(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f) + o),
+                legacy(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 0f),
             Mode.NINE_CUBES to
-                legacy(floatArrayOf(0.3f, 0.7f, 0.3f, 200f, 0.1f, 2.8f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 1f) + o)
+                legacy(0.3f, 0.7f, 0.3f, 200f, 0.1f, 2.8f, 1f, 1f, 0f, 1f, 1f, 1f, 1f, 0f, 0f, 0f, 0f, 1f)
         ),
         mapOf(
             Mode.DIFFUSE to floatArrayOf(),
@@ -69,7 +69,8 @@ class ScreenRecordTest {
         snapshot = snapshot
     )
 
-    private fun legacy(floats: FloatArray) = checkNotNull(LegacyControls.read(floats))
+    /** The controls of the committed layout's first 18 [floats], the options at their defaults ([o]). */
+    private fun legacy(vararg floats: Float) = checkNotNull(LegacyControls.read(floats + o))
 
     @Test
     fun `the committed workbench screen's JSON comes back byte for byte but its controls, now named`() {
@@ -79,7 +80,8 @@ class ScreenRecordTest {
         val json = record.json()
         assertEquals(committed.replace(positional, ""), json.replace(named, ""))
         val saved = positional.findAll(committed).associate { m ->
-            Mode.valueOf(m.groupValues[1]) to legacy(m.groupValues[2].split(", ").map { it.toFloat() }.toFloatArray())
+            val floats = m.groupValues[2].split(", ").map { it.toFloat() }.toFloatArray()
+            Mode.valueOf(m.groupValues[1]) to checkNotNull(LegacyControls.read(floats))
         }
         assertEquals(snapshot.controls, saved)
         val perMode = SavedControls.FIELDS.size - 1 + ModelOption.ALL.size
