@@ -42,11 +42,11 @@ public object LabSnapshotCodec {
         public fun boolean(key: String): Boolean?
     }
 
-    /** Writes [snapshot]'s entries into [sink]. */
+    /** Writes [snapshot]'s entries into [sink] (controls that are null, which only [read] gives, are left out). */
     public fun write(snapshot: LabSnapshot, sink: Sink) {
         sink.putString(MODE, snapshot.mode.name)
         for ((mode, state) in snapshot.sceneStates) sink.putFloats(SCENE + mode.name, state)
-        for ((mode, state) in snapshot.controls) state?.let { SavedControls.write(it, controls(mode), sink) }
+        for ((mode, state) in snapshot.controls) state?.let { SavedControls.write(it, controlsPrefix(mode), sink) }
         for ((mode, state) in snapshot.probes) sink.putFloats(PROBE + mode.name, state)
         sink.putBoolean(PROBING, snapshot.probing)
     }
@@ -65,13 +65,13 @@ public object LabSnapshotCodec {
         val legacy = source.floats(CONTROLS + m.name)
         when {
             legacy != null -> m to LegacyControls.read(legacy)
-            SavedControls.present(source, controls(m)) -> m to SavedControls.read(source, controls(m))
+            SavedControls.present(source, controlsPrefix(m)) -> m to SavedControls.read(source, controlsPrefix(m))
             else -> null
         }
     }.toMap()
 
     /** The prefix of [mode]'s named controls: `controls.<MODE>.`. */
-    private fun controls(mode: Mode) = CONTROLS + mode.name + "."
+    private fun controlsPrefix(mode: Mode) = CONTROLS + mode.name + "."
 
     /**
      * [snapshot] as one JSON object of the same entries, keys in [write]'s order, floats as Kotlin prints them
