@@ -69,8 +69,8 @@ class SavedStateTest {
             putFloatArray("lab4.scene.PYRAMID", floatArrayOf(0.6f, 1.4f, 1.4f))
             putFloatArray(
                 "lab4.controls.PYRAMID",
-                floatArrayOf(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 0.5f, 0f, 1f, 0.25f, 0.45f, 0.9f, 0f) +
-                    floatArrayOf(1f, 1f, 1f)
+                floatArrayOf(0.3f, 0.4f, 0.3f, 200f, 0.2f, 2f, 1f, 1f, 1f, 1f, 1f, 0.5f, 0f) +
+                    floatArrayOf(1f, 0.25f, 0.45f, 0.9f, 0f) + floatArrayOf(1f, 1f, 1f)
             )
             putFloatArray(
                 "lab4.controls.DIFFUSE",

@@ -58,7 +58,10 @@ class SavedControlsTest {
             assertNull(SavedControls.read(saved(set).apply { values[prefix + name] = "x" }, prefix), "$name = x")
         }
         val broken = listOf(
-            "ka" to Float.NaN, "shininess" to 0f, "kq" to 99f, "intensity" to -1f
+            "ka" to Float.NaN,
+            "shininess" to 0f,
+            "kq" to 99f,
+            "intensity" to -1f
         )
         for ((name, x) in broken) {
             assertNull(SavedControls.read(saved(set).apply { putFloat(prefix + name, x) }, prefix), "$name = $x")
