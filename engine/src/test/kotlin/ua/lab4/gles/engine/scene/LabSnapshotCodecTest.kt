@@ -84,9 +84,9 @@ class LabSnapshotCodecTest {
         val entries = listOf(
             "ka\": 0.3", "kd\": 0.4", "ks\": 0.7", "shininess\": 200.0", "kq\": 1.0", "intensity\": 1.0",
             "ambientOn\": true", "diffuseOn\": false", "specularOn\": true", "attenuationOn\": false",
-            "lightColor\": [1.0, 1.0, 1.0]", "surfaceColor\": [1.0, 0.5, 0.0]", "ambientFollowsLight\": false",
-            "reflection\": \"phong\"", "shading\": \"fragment\"", "ambient\": \"inside\""
-        ).map { "\"controls.SPECULAR.$it" }
+            "lightColor\": [1.0, 1.0, 1.0]", "surfaceColor\": [1.0, 0.5, 0.0]", "ambientFollowsLight\": false"
+        ).plus(ModelOption.ALL.map { "${it.id}\": \"${it.words[0]}\"" }).map { "\"controls.SPECULAR.$it" }
+        assertEquals("reflection\": \"phong\"", entries[13].substringAfter("SPECULAR."), "the options in ALL's order")
         val expected = (listOf("\"mode\": \"SPECULAR\"") + entries + "\"probing\": false")
             .joinToString(",\n", "{\n", "\n}") { "  $it" }
         assertEquals(expected, json)

@@ -8,6 +8,7 @@ import org.junit.jupiter.api.Assertions.assertTrue
 import org.junit.jupiter.api.Test
 import ua.lab4.gles.engine.lighting.AmbientPlacement
 import ua.lab4.gles.engine.lighting.LightingControls
+import ua.lab4.gles.engine.lighting.ModelChoices
 import ua.lab4.gles.engine.lighting.ReflectionModel
 import ua.lab4.gles.engine.lighting.ShadingRate
 
@@ -75,8 +76,7 @@ class SavedLayoutsTest {
         val old = checkNotNull(LegacyControls.read(pyramid))
         assertEquals(0.5f, old.lightColor.y())
         assertEquals(Vector3f(0.25f, 0.45f, 0.9f), old.surfaceColor)
-        val defaults = listOf(ReflectionModel.PHONG, ShadingRate.PER_FRAGMENT, AmbientPlacement.INSIDE_F)
-        assertEquals(defaults, old.options.values)
+        assertEquals(ModelChoices.DEFAULT, old.options, "every option at its default")
         val todays = pyramid + floatArrayOf(1f, 1f, 1f) // Blinn-Phong, per vertex, ambient outside F(D)
         val set = checkNotNull(LegacyControls.read(todays))
         val expected = old.with(
