@@ -7,19 +7,19 @@ import org.joml.Vector3fc
  * What the workbench panel sets, one set per mode: the coefficients, an on/off switch per term, and the colours.
  * A term that is switched off keeps its coefficient (switching it on again brings it back) but adds nothing:
  * [toLighting] gives it 0. [lightColor] is the light's hue (channels 0-1), [intensity] is I, so the shader's C is
- * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside the ranges
- * below are rejected with an IllegalArgumentException naming the value (the panel keeps what it had, `shots`
- * prints the message as one line and exits with 2).
+ * lightColor × I; [surfaceColor] replaces every object's own colour Cp when not null. Values outside their ranges
+ * ([Coefficient]'s; colour channels 0-1) are rejected with an IllegalArgumentException naming the value (the panel
+ * keeps what it had, `shots` prints the message as one line and exits with 2).
  */
 public data class LightingControls(
     val ka: Float,
     val kd: Float,
     val ks: Float,
-    /** The Phong exponent p, [MIN_SHININESS]..[MAX_SHININESS]. */
+    /** The Phong exponent p (its range is [Coefficient.SHININESS]'s, as every coefficient's). */
     val shininess: Float,
-    /** kq of F(D) = 1 / (1 + kq·D²), 0..[MAX_KQ]; 0 is the same as no dimming. */
+    /** kq of F(D) = 1 / (1 + kq·D²); 0 is the same as no dimming. */
     val kq: Float,
-    /** The light's intensity I, 0..[MAX_INTENSITY]. */
+    /** The light's intensity I. */
     val intensity: Float,
     val ambientOn: Boolean,
     val diffuseOn: Boolean,
@@ -46,14 +46,7 @@ public data class LightingControls(
 
     init {
         // The ranges are the coefficients' own (Coefficient): one home for the panel, the keys and `shots`.
-        require(Coefficient.KA.accepts(ka) && Coefficient.KD.accepts(kd) && Coefficient.KS.accepts(ks)) {
-            "Ka, Kd and Ks must be 0-1 (got $ka, $kd, $ks)"
-        }
-        require(Coefficient.SHININESS.accepts(shininess)) { "p must be $MIN_SHININESS-$MAX_SHININESS (got $shininess)" }
-        require(Coefficient.KQ.accepts(kq)) { "kq must be 0-$MAX_KQ (got $kq)" }
-        require(Coefficient.INTENSITY.accepts(intensity)) {
-            "the intensity I must be 0-$MAX_INTENSITY (got $intensity)"
-        }
+        for (c in Coefficient.entries) require(c.accepts(c.of(this))) { c.refusal(c.of(this)) }
         require(isColor(lightColor)) { "the light colour's channels must be 0-1 (got $lightColor)" }
         require(surfaceColor == null || isColor(surfaceColor)) {
             "the surface colour's channels must be 0-1 (got $surfaceColor)"
@@ -93,46 +86,22 @@ public data class LightingControls(
         )
     }
 
-    /**
-     * This set as floats (saved across rotation and process death); [fromFloats] reads it back. The first
-     * [OLD_FLOATS] are the layout saved before the options existed; the options follow as their indices in
-     * [ModelOption.values], in [ModelOption.ALL]'s order.
-     */
-    public fun toFloats(): FloatArray = floatArrayOf(
-        ka, kd, ks, shininess, kq, intensity,
-        ambientOn.bit(), diffuseOn.bit(), specularOn.bit(), attenuationOn.bit(),
-        lightColor.x(), lightColor.y(), lightColor.z(),
-        if (surfaceColor == null) 0f else 1f,
-        surfaceColor?.x() ?: 0f, surfaceColor?.y() ?: 0f, surfaceColor?.z() ?: 0f,
-        ambientFollowsLight.bit(),
-        *FloatArray(ModelOption.ALL.size) { ModelOption.ALL[it].values.indexOf(options.values[it]).toFloat() }
-    )
-
     public companion object {
-        public const val MIN_SHININESS: Float = 1f
-        public const val MAX_SHININESS: Float = 1000f
-        public const val MAX_KQ: Float = 2f
-        public const val MAX_INTENSITY: Float = 5f
-        private const val OLD_FLOATS = 18
-
-        /** The options the first layout with options saved (reflection, shading, ambient): 21 floats. */
-        private const val FIRST_OPTIONS = 3
-
         public val WHITE: Vector3fc = Vector3f(1f)
 
         /**
          * The controls that draw exactly [lighting] (a mode's defaults). Terms the mode lacks are switched off but
-         * get values that show at once when switched on: Ks 0.3 and p 200 (the Pyramid's), Kd 0.4, kq 1 (the
-         * assignment's 1/(1 + D²)).
+         * get values that show at once when switched on: the Pyramid's Kd, Ks and p ([Lighting.PYRAMID], the one
+         * mode with all three), and kq 1 (the assignment's 1/(1 + D²)).
          */
         public fun of(lighting: Lighting): LightingControls {
             val v = lighting.variant
             val intensity = maxOf(lighting.lightColor.x(), lighting.lightColor.y(), lighting.lightColor.z())
             return LightingControls(
                 ka = lighting.ka,
-                kd = if (v.diffuse) lighting.kd else DORMANT_KD,
-                ks = if (v.specular) lighting.ks else DORMANT_KS,
-                shininess = if (v.specular) lighting.shininess else DORMANT_SHININESS,
+                kd = if (v.diffuse) lighting.kd else Lighting.PYRAMID.kd,
+                ks = if (v.specular) lighting.ks else Lighting.PYRAMID.ks,
+                shininess = if (v.specular) lighting.shininess else Lighting.PYRAMID.shininess,
                 kq = if (v.attenuated) lighting.attenuation else 1f,
                 intensity = intensity,
                 ambientOn = true,
@@ -145,45 +114,11 @@ public data class LightingControls(
             )
         }
 
-        /**
-         * Reads [toFloats]'s output, or an older layout: 18 floats (no options) or fewer options than there are now
-         * (those missing at their defaults); null when it has another size, a value out of range, or an option that is
-         * not an index of its values.
-         */
-        public fun fromFloats(f: FloatArray): LightingControls? {
-            val saved = f.size - OLD_FLOATS
-            if (saved != 0 && saved !in FIRST_OPTIONS..ModelOption.ALL.size) return null
-            var options = ModelChoices.DEFAULT
-            for (i in 0 until saved) {
-                options =
-                    options.with(option(f[OLD_FLOATS + i], ModelOption.ALL[i]) ?: return null)
-            }
-            return runCatching {
-                LightingControls(
-                    ka = f[0], kd = f[1], ks = f[2], shininess = f[3], kq = f[4], intensity = f[5],
-                    ambientOn = f[6] == 1f, diffuseOn = f[7] == 1f, specularOn = f[8] == 1f, attenuationOn = f[9] == 1f,
-                    lightColor = Vector3f(f[10], f[11], f[12]),
-                    surfaceColor = if (f[13] == 1f) Vector3f(f[14], f[15], f[16]) else null,
-                    ambientFollowsLight = f[17] == 1f,
-                    options = options
-                )
-            }.getOrNull()
-        }
-
-        /** The value of [option] whose index [x] is exactly, or null. */
-        private fun option(x: Float, option: ModelOption<*>): ShaderOption? =
-            x.toInt().takeIf { it.toFloat() == x && it in option.values.indices }?.let { option.values[it] }
-
-        private const val DORMANT_KD = 0.4f
-        private const val DORMANT_KS = 0.3f
-        private const val DORMANT_SHININESS = 200f
 
         /** Whether [x] is a colour channel the controls take: a number 0-1. */
         public fun isChannel(x: Float): Boolean = x.isFinite() && x in 0f..1f
 
         /** Whether every channel of [rgb] is 0-1: a light or surface colour the controls take. */
         public fun isColor(rgb: Vector3fc): Boolean = isChannel(rgb.x()) && isChannel(rgb.y()) && isChannel(rgb.z())
-
-        private fun Boolean.bit() = if (this) 1f else 0f
     }
 }
