@@ -6,7 +6,7 @@ import android.graphics.Bitmap
 import android.graphics.Color
 import android.graphics.Typeface
 import android.util.TypedValue
-import android.widget.HorizontalScrollView
+import android.view.View
 import android.widget.LinearLayout
 import android.widget.ScrollView
 import android.widget.TextView
@@ -17,10 +17,10 @@ import ua.lab4.gles.engine.check.DeviceCheckResult
 import ua.lab4.gles.engine.check.Verdict
 
 /**
- * The device check's result screen: a dialog (the system keeps it inside the system bars) whose content scrolls —
- * the verdict first, large, in words; the engine's table ([CheckTable], in the app's language) in a monospace font,
- * scrolling sideways where a narrow screen or a large font needs it (the judged frames are in the saved PNG).
- * TalkBack reads the verdict, then the table. UI thread.
+ * The device check's result screen: a dialog (the system keeps it inside the system bars) whose content scrolls
+ * down — the verdict first, large, in words; then the engine's table ([CheckTable.rows], in the app's language), a
+ * view per row that wraps at the dialog's width, so nothing scrolls sideways at 360 dp and font 2.0 (the judged
+ * frames are in the saved PNG). TalkBack reads the verdict, then each row as one sentence. UI thread.
  */
 object CheckDialog {
     fun show(activity: Activity, result: DeviceCheckResult): AlertDialog {
@@ -29,7 +29,7 @@ object CheckDialog {
             orientation = LinearLayout.VERTICAL
             setPadding(pad, pad / 2, pad, pad)
             addView(verdictView(activity, result))
-            addView(HorizontalScrollView(activity).apply { addView(tableView(activity, result)) })
+            for (row in CheckTable.rows(result, words(activity))) addView(rowView(activity, row))
         }
         return AlertDialog.Builder(activity)
             .setTitle(R.string.check_title)
@@ -78,11 +78,14 @@ object CheckDialog {
         contentDescription = activity.getString(words)
     }
 
-    private fun tableView(activity: Activity, result: DeviceCheckResult) = TextView(activity).apply {
-        text = CheckTable.text(result, words(activity))
-        typeface = Typeface.MONOSPACE
-        setTextSize(TypedValue.COMPLEX_UNIT_SP, TABLE_SP)
-        setTextIsSelectable(true)
+    /** A row of the table in the body's size; an empty row is a gap between the parts. */
+    private fun rowView(activity: Activity, row: String): View = if (row.isEmpty()) {
+        View(activity).apply { minimumHeight = dp(activity, PADDING_DP) / 2 }
+    } else {
+        TextView(activity).apply {
+            text = row
+            setTextSize(TypedValue.COMPLEX_UNIT_SP, TABLE_SP)
+        }
     }
 
     private fun dp(activity: Activity, dp: Float): Int =
@@ -90,7 +93,7 @@ object CheckDialog {
 
     private const val PADDING_DP = 16f
     private const val VERDICT_SP = 22f
-    private const val TABLE_SP = 11f
+    private const val TABLE_SP = 14f
     private const val OPAQUE = -0x1000000
     private val PASS_COLOR = Color.rgb(0x2E, 0x9D, 0x4F)
     private val FAIL_COLOR = Color.rgb(0xD0, 0x3A, 0x2F)

@@ -4,91 +4,105 @@ import java.util.Locale
 
 /**
  * The one JSON of a [DeviceCheckResult] (`device-check-<n>.json`, written by the app and by `./lab4 check`, read by
- * the report): keys always in the same order, times in ms with 2 decimals, shares with 4, a non-finite number as
- * null, strings escaped as JSON wants. [FORMAT] names the shape; a reader checks it.
+ * the report): keys always in the same order, two spaces an indent level, times in ms with 2 decimals, shares with 4,
+ * a non-finite number as null, strings escaped as JSON wants. [FORMAT] names the shape; a reader checks it.
+ * One small writer for every field (no per-field code beyond the call): what keeps the release APK small.
  */
 internal object CheckJson {
     const val FORMAT = "lab4-device-check/1"
 
     fun encode(r: DeviceCheckResult): String {
         val d = r.device
-        val device = obj(
-            "maker" to str(d.maker),
-            "model" to str(d.model),
-            "system" to str(d.system),
-            "surface" to "[${d.surfaceWidth}, ${d.surfaceHeight}]",
-            "density" to num(d.density.toDouble(), 2),
-            "eglConfig" to str(d.eglConfig),
-            "firstFrameMs" to (d.firstFrameMs?.let { num(it, 2) } ?: "null")
-        )
-        val gl = obj(
-            "vendor" to str(r.gl.vendor),
-            "renderer" to str(r.gl.renderer),
-            "version" to str(r.gl.version),
-            "glsl" to str(r.gl.glsl)
-        )
-        val tolerance = obj(
-            "within" to "${CheckTolerance.WITHIN}",
-            "minShare" to num(CheckTolerance.MIN_SHARE, 4),
-            "max" to "${CheckTolerance.MAX}"
-        )
-        val top = listOf(
-            "format" to str(FORMAT),
-            "verdict" to str(r.verdict.name),
-            "error" to (r.error?.let { str(it) } ?: "null"),
-            "device" to device,
-            "gl" to gl,
-            "tolerance" to tolerance,
-            "frame" to "[${DeviceCheck.FRAME}, ${DeviceCheck.FRAME}]",
-            "warmUpMs" to num(r.warmUpMs, 2),
-            "checkMs" to num(r.checkMs, 2),
-            "cases" to list(r.cases.map { case(it) }),
-            "frameCosts" to list(r.costs.map { cost(it) })
-        )
-        return obj(top) + "\n"
+        val g = r.gl
+        val out = JsonOut()
+        out.open(null, '{')
+        out.put("format", str(FORMAT)).put("verdict", str(r.verdict.name)).put("error", str(r.error))
+        out.open("device", '{').put("maker", str(d.maker)).put("model", str(d.model)).put("system", str(d.system))
+            .put("surface", pair(d.surfaceWidth, d.surfaceHeight)).put("density", num(d.density.toDouble(), 2))
+            .put("eglConfig", str(d.eglConfig)).put("firstFrameMs", num(d.firstFrameMs ?: Double.NaN, 2)).close('}')
+        out.open("gl", '{').put("vendor", str(g.vendor)).put("renderer", str(g.renderer))
+            .put("version", str(g.version)).put("glsl", str(g.glsl)).close('}')
+        out.open("tolerance", '{').put("within", "${CheckTolerance.WITHIN}")
+            .put("minShare", num(CheckTolerance.MIN_SHARE, 4)).put("max", "${CheckTolerance.MAX}").close('}')
+        out.put("frame", pair(DeviceCheck.FRAME, DeviceCheck.FRAME))
+            .put("warmUpMs", num(r.warmUpMs, 2)).put("checkMs", num(r.checkMs, 2))
+        out.open("cases", '[')
+        for (c in r.cases) {
+            out.open(null, '{').put("case", str(c.case.key)).put("mode", str(c.case.mode.name))
+                .put("samples", "${c.samples}").put("maxDelta", "${c.maxDelta}")
+                .put("withinShare", num(c.withinShare, 4)).put("verdict", str(c.verdict.name))
+                .put("error", str(c.error)).close('}')
+        }
+        out.close(']').open("frameCosts", '[')
+        for (c in r.costs) {
+            out.open(null, '{').put("mode", str(c.mode.name)).put("size", pair(c.width, c.height))
+                .put("frames", "${c.frames}").put("medianMs", num(c.medianMs, 2)).put("p95Ms", num(c.p95Ms, 2))
+                .close('}')
+        }
+        return out.close(']').close('}').text.append('\n').toString()
     }
 
-    private fun case(c: CaseResult) = obj(
-        "case" to str(c.case.key),
-        "mode" to str(c.case.mode.name),
-        "samples" to "${c.samples}",
-        "maxDelta" to "${c.maxDelta}",
-        "withinShare" to num(c.withinShare, 4),
-        "verdict" to str(c.verdict.name),
-        "error" to (c.error?.let { str(it) } ?: "null")
-    )
-
-    private fun cost(c: FrameCost) = obj(
-        "mode" to str(c.mode.name),
-        "size" to "[${c.width}, ${c.height}]",
-        "frames" to "${c.frames}",
-        "medianMs" to num(c.medianMs, 2),
-        "p95Ms" to num(c.p95Ms, 2)
-    )
-
-    private fun obj(vararg entries: Pair<String, String>): String = obj(entries.toList())
-
-    private fun obj(entries: List<Pair<String, String>>): String =
-        entries.joinToString(",\n", "{\n", "\n}") { (k, v) -> "  ${str(k)}: ${v.replace("\n", "\n  ")}" }
-
-    private fun list(items: List<String>): String =
-        if (items.isEmpty()) "[]" else items.joinToString(",\n", "[\n", "\n]") { "  " + it.replace("\n", "\n  ") }
+    private fun pair(a: Int, b: Int) = "[$a, $b]"
 
     private fun num(x: Double, decimals: Int): String =
         if (x.isFinite()) String.format(Locale.ROOT, "%.${decimals}f", x) else "null"
 
-    /** [s] as a JSON string: quotes, backslashes and control characters escaped. */
-    fun str(s: String): String = buildString {
-        append('"')
-        for (ch in s) {
-            when {
-                ch == '"' -> append("\\\"")
-                ch == '\\' -> append("\\\\")
-                ch == '\n' -> append("\\n")
-                ch < ' ' -> append(String.format(Locale.ROOT, "\\u%04x", ch.code))
-                else -> append(ch)
+    /** [s] as a JSON string (quotes, backslashes and control characters escaped); null as null. */
+    fun str(s: String?): String = if (s == null) {
+        "null"
+    } else {
+        buildString {
+            append('"')
+            for (ch in s) {
+                when {
+                    ch == '"' || ch == '\\' -> append('\\').append(ch)
+                    ch == '\n' -> append("\\n")
+                    ch < ' ' -> append(String.format(Locale.ROOT, "\\u%04x", ch.code))
+                    else -> append(ch)
+                }
             }
+            append('"')
         }
-        append('"')
+    }
+
+    /**
+     * Writes pretty JSON as it goes: each value on its own line at its depth, a comma before every value but a
+     * container's first; an empty container stays on one line (`[]`).
+     */
+    private class JsonOut {
+        val text = StringBuilder()
+        private var depth = 0
+        private var empty = true
+
+        fun open(key: String?, bracket: Char): JsonOut {
+            put(key, bracket.toString())
+            depth++
+            empty = true
+            return this
+        }
+
+        fun close(bracket: Char): JsonOut {
+            depth--
+            if (!empty) newLine()
+            text.append(bracket)
+            empty = false
+            return this
+        }
+
+        fun put(key: String?, value: String): JsonOut {
+            if (depth > 0) {
+                if (!empty) text.append(',')
+                newLine()
+            }
+            if (key != null) text.append(str(key)).append(": ")
+            text.append(value)
+            empty = false
+            return this
+        }
+
+        private fun newLine() {
+            text.append('\n')
+            repeat(depth) { text.append("  ") }
+        }
     }
 }

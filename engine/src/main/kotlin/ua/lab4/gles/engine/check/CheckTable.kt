@@ -3,61 +3,52 @@ package ua.lab4.gles.engine.check
 import java.util.Locale
 
 /**
- * A [DeviceCheckResult] as plain text for a monospace font, the verdict first, then the device, the cases' table
- * and the frame costs: what `./lab4 check` prints and the app's result screen shows ([CheckWords] in its
- * language). Numbers with a decimal point in every language; at most ~44 characters a line.
+ * A [DeviceCheckResult] as rows of text ([CheckWords] in the front end's language): the verdict first, the device,
+ * the tolerance; one row per case, its verdict first; the frame costs; the times. Each row is one sentence that
+ * labels its own figures, so it needs no columns: `./lab4 check` prints the rows a line each ([text]), the app's
+ * result screen shows each in its own view, wrapping at any width and font size, and TalkBack reads it as one
+ * sentence. An empty row separates the parts. Numbers with a decimal point in every language.
  */
 public object CheckTable {
-    public fun text(r: DeviceCheckResult, words: CheckWords = CheckWords.ENGLISH): String = buildString {
-        appendLine("${words.verdict}: ${r.verdict.name}")
-        r.error?.let { appendLine("${words.stopped}: $it") }
+    /** The [rows], one a line, ending with a newline. */
+    public fun text(r: DeviceCheckResult, words: CheckWords = CheckWords.ENGLISH): String =
+        rows(r, words).joinToString("\n", postfix = "\n")
+
+    /** The rows in [words]' language, "" between the parts. */
+    public fun rows(r: DeviceCheckResult, words: CheckWords): List<String> {
+        val rows = ArrayList<String>()
+        rows += "${words.verdict}: ${r.verdict.name}"
+        r.error?.let { rows += "${words.stopped}: $it" }
         val d = r.device
-        appendLine("${words.device}: ${d.maker} ${d.model}".trimEnd())
-        appendLine("${words.system}: ${d.system}")
-        appendLine("GPU: ${r.gl.renderer} (${r.gl.vendor})")
-        appendLine("GL: ${r.gl.version}")
-        appendLine("GLSL: ${r.gl.glsl}")
+        rows += "${words.device}: ${d.maker} ${d.model}".trim()
+        rows += "${words.system}: ${d.system}"
+        rows += "GPU: ${r.gl.renderer} (${r.gl.vendor})"
+        rows += "GL: ${r.gl.version}"
+        rows += "GLSL: ${r.gl.glsl}"
         if (d.surfaceWidth > 0) {
-            val density = if (d.density > 0f) ", ${f2(d.density.toDouble())} px/dp" else ""
-            appendLine("${words.surface}: ${d.surfaceWidth}×${d.surfaceHeight}$density")
+            val density = if (d.density > 0f) ", ${fixed(d.density.toDouble(), 2)} px/dp" else ""
+            rows += "${words.surface}: ${d.surfaceWidth}×${d.surfaceHeight}$density"
         }
-        if (d.eglConfig.isNotEmpty()) appendLine("EGL: ${d.eglConfig}")
-        appendLine(words.tolerance(CheckTolerance.WITHIN, pct(CheckTolerance.MIN_SHARE), CheckTolerance.MAX))
-        appendLine()
-        appendLine(row(words.case, words.samples, "max|Δ|", "≤${CheckTolerance.WITHIN}/255", ""))
-        for (c in r.cases) {
-            appendLine(row(words.caseName(c.case), "${c.samples}", "${c.maxDelta}", pct(c.withinShare), c.verdict.name))
-        }
+        if (d.eglConfig.isNotEmpty()) rows += "EGL: ${d.eglConfig}"
+        rows += words.tolerance(CheckTolerance.WITHIN, pct(CheckTolerance.MIN_SHARE), CheckTolerance.MAX)
+        rows += ""
+        for (c in r.cases) rows += words.caseRow(c, pct(c.withinShare))
         if (r.costs.isNotEmpty()) {
-            val size = "${r.costs[0].width}×${r.costs[0].height}"
-            appendLine()
-            appendLine(row(words.frameCost(size), words.median, "p95", "", ""))
-            for (c in r.costs) appendLine(row(words.caseName(c.mode), f2(c.medianMs), f2(c.p95Ms), "", ""))
+            rows += ""
+            rows += words.frameCost("${r.costs[0].width}×${r.costs[0].height}")
+            for (c in r.costs) rows += "${words.caseName(c.mode)}: ${fixed(c.medianMs, 2)} / ${fixed(c.p95Ms, 2)}"
         }
-        appendLine()
-        appendLine("${words.warmUp}: ${f0(r.warmUpMs)} ms; ${words.checkTime}: ${f0(r.checkMs)} ms")
-        d.firstFrameMs?.let { appendLine("${words.firstFrame}: ${f0(it)} ms") }
-    }.spacesDropped() + "\n"
-
-    private fun row(name: String, a: String, b: String, c: String, verdict: String): String =
-        (
-            name.padEnd(
-                NAME
-            ) + a.padStart(COLUMN) + b.padStart(COLUMN) + c.padStart(COLUMN + 1) + " " + verdict
-            ).spacesDropped()
-
-    /** Without its trailing spaces and newlines. */
-    private fun String.spacesDropped(): String {
-        var end = length
-        while (end > 0 && (this[end - 1] == ' ' || this[end - 1] == '\n')) end--
-        return substring(0, end)
+        rows += ""
+        val ms = words.ms
+        rows += "${words.warmUp}: ${fixed(r.warmUpMs, 0)} $ms; ${words.checkTime}: ${fixed(r.checkMs, 0)} $ms"
+        d.firstFrameMs?.let { rows += "${words.firstFrame}: ${fixed(it, 0)} $ms" }
+        return rows
     }
 
-    private fun f0(x: Double) = if (x.isFinite()) String.format(Locale.ROOT, "%.0f", x) else "?"
-    private fun f2(x: Double) = if (x.isFinite()) String.format(Locale.ROOT, "%.2f", x) else "?"
+    private fun fixed(x: Double, decimals: Int) =
+        if (x.isFinite()) String.format(Locale.ROOT, "%.${decimals}f", x) else "?"
+
     private fun pct(x: Double) = String.format(Locale.ROOT, "%.1f%%", x * PERCENT)
 
-    private const val NAME = 16
-    private const val COLUMN = 7
     private const val PERCENT = 100.0
 }

@@ -47,14 +47,18 @@ class CheckJsonTest {
     }
 
     @Test
-    fun `the table starts with the verdict and has a row per case in either language`() {
-        val r = result(*Array(all) { Verdict.PASS })
-        val en = CheckTable.text(r).lines()
-        assertEquals("Device check: PASS", en.first())
-        assertTrue(en.any { it.startsWith("Two lights") && it.endsWith("PASS") }, "$en")
-        val uk = CheckTable.text(r, CheckWords.UKRAINIAN).lines()
-        assertEquals("Перевірка пристрою: PASS", uk.first())
-        assertTrue(uk.any { it.startsWith("Повершинно") }, "$uk")
-        assertTrue(en.all { it.length <= 48 }, "short enough for a phone: ${en.maxBy { it.length }}")
+    fun `the table starts with the verdict and has a row per case, its verdict first, in either language`() {
+        val r = result(*Array(all) { if (it == 1) Verdict.FAIL else Verdict.PASS })
+        val en = CheckTable.rows(r, CheckWords.ENGLISH)
+        assertEquals("Device check: FAIL", en.first())
+        assertEquals(CheckTable.text(r), en.joinToString("\n", postfix = "\n"), "./lab4 check prints the rows")
+        assertTrue("FAIL  Specular: 300 points, max |Δ| 9/255, 50.0% within 2/255" in en, "$en")
+        assertEquals(all, en.count { Regex("^(PASS|FAIL|ERROR)  ").containsMatchIn(it) }, "one row per case: $en")
+        assertTrue("Diffuse: 3.46 / ?" in en && "Warm-up: 12 ms; check: 4000 ms" in en, "$en")
+        val uk = CheckTable.rows(r, CheckWords.UKRAINIAN)
+        assertEquals("Перевірка пристрою: FAIL", uk.first())
+        assertTrue("PASS  Повершинно: точок 300, max |Δ| 1/255, у межах 2/255 — 50.0%" in uk, "$uk")
+        assertTrue("Прогрів: 12 мс; перевірка: 4000 мс" in uk, "$uk")
+        assertEquals(en.size, uk.size, "the same rows in both languages")
     }
 }
