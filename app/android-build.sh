@@ -31,8 +31,11 @@ resources() {
   aapt2 link -I "$FRAMEWORK_RES" --manifest "$OUT_DIR/AndroidManifest.xml" \
     -o "$OUT_DIR/resources-linked.ap_" "$OUT_DIR/res.zip"
   # As AGP's shrinkResources does for a release: the resource table keeps ids and values but not the names (the
-  # code reaches every resource through R, never by name), which saves ~2 KB of the uncompressed resources.arsc.
-  aapt2 optimize --enable-resource-obfuscation -o "$OUT_DIR/resources-release.ap_" "$OUT_DIR/resources-linked.ap_"
+  # code reaches every resource through R, never by name), which saves ~2 KB of the uncompressed resources.arsc;
+  # and as AGP's release resource optimisation does, the files get short paths (res/drawable/ic_workbench.xml ->
+  # res/-B.xml): shorter zip entries and string pool, nothing reads a resource by its path.
+  aapt2 optimize --enable-resource-obfuscation --enable-resource-path-shortening \
+    -o "$OUT_DIR/resources-release.ap_" "$OUT_DIR/resources-linked.ap_"
 }
 
 aar_classes() {
@@ -68,8 +71,12 @@ package_apk() {
     ks=$LAB4_KEYSTORE alias=${LAB4_KEY_ALIAS:?set LAB4_KEY_ALIAS} sp=${LAB4_STORE_PASSWORD:?set LAB4_STORE_PASSWORD}
     kp=${LAB4_KEY_PASSWORD:-$sp}
   fi
+  # The v1 (JAR) signature only below minSdk 24, as AGP signs (AGP change 84863c5, "Disable v1 signing for minSdk
+  # 24+"): Android 7+ verifies v2/v3 and ignores META-INF's JAR signature, which cost the APK ~2.8 KB.
+  local v1=true
+  [ "$MIN_SDK" -ge 24 ] && v1=false
   apksigner sign --ks "$ks" --ks-key-alias "$alias" --ks-pass "pass:$sp" --key-pass "pass:$kp" \
-    --v1-signing-enabled true --v2-signing-enabled true --v3-signing-enabled true --v4-signing-enabled false \
+    --v1-signing-enabled "$v1" --v2-signing-enabled true --v3-signing-enabled true --v4-signing-enabled false \
     --out "$OUT_DIR/Lab4_GLES-$name.apk" "$work-aligned.apk"
   rm -f "$work-unaligned.apk" "$work-aligned.apk"
 }

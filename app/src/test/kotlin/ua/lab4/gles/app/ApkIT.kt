@@ -47,9 +47,9 @@ class ApkIT {
         assertTrue(badging.contains("uses-gl-es: '0x30002'"), badging)
         assertTrue(badging.contains("launchable-activity: name='ua.lab4.gles.app.MainActivity'"), badging)
         assertTrue(badging.contains("application-label:'Lab4_GLES'"), badging)
-        val icon = Regex(
-            "application: .*icon='(res/mipmap-anydpi[^']*/ic_launcher.xml)'"
-        ).find(badging)?.groupValues?.get(1)
+        // The release's resource files have short paths (aapt2 optimize, as AGP's release): res/Up.xml.
+        val path = if (kind == "debug") "res/mipmap-anydpi[^']*/ic_launcher.xml" else "res/[^'/]+\\.xml"
+        val icon = Regex("application: .*icon='($path)'").find(badging)?.groupValues?.get(1)
         assertTrue(icon != null, "the launcher icon is the adaptive mipmap:\n$badging")
         val layers = run("aapt2", "dump", "xmltree", "--file", icon!!, apk)
         for (element in listOf("adaptive-icon", "background", "foreground", "monochrome")) {
