@@ -5,6 +5,8 @@ import android.app.AlertDialog
 import android.graphics.Bitmap
 import android.graphics.Color
 import android.graphics.Typeface
+import android.text.SpannableString
+import android.text.style.LeadingMarginSpan
 import android.util.TypedValue
 import android.view.View
 import android.widget.LinearLayout
@@ -78,12 +80,14 @@ object CheckDialog {
         contentDescription = activity.getString(words)
     }
 
-    /** A row of the table in the body's size; an empty row is a gap between the parts. */
+    /** A row of the table in the body's size, wrapped lines indented; an empty row is a gap between the parts. */
     private fun rowView(activity: Activity, row: String): View = if (row.isEmpty()) {
         View(activity).apply { minimumHeight = dp(activity, PADDING_DP) / 2 }
     } else {
         TextView(activity).apply {
-            text = row
+            // a hanging indent: a row's first word (a case's verdict) stands out when the row wraps
+            val indent = LeadingMarginSpan.Standard(0, dp(activity, INDENT_DP))
+            text = SpannableString(row).apply { setSpan(indent, 0, length, 0) }
             setTextSize(TypedValue.COMPLEX_UNIT_SP, TABLE_SP)
         }
     }
@@ -92,6 +96,7 @@ object CheckDialog {
         TypedValue.applyDimension(TypedValue.COMPLEX_UNIT_DIP, dp, activity.resources.displayMetrics).toInt()
 
     private const val PADDING_DP = 16f
+    private const val INDENT_DP = 24f
     private const val VERDICT_SP = 22f
     private const val TABLE_SP = 14f
     private const val OPAQUE = -0x1000000

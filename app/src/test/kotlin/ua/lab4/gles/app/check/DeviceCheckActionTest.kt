@@ -87,7 +87,7 @@ class DeviceCheckActionTest {
             assertTrue(shadowOf(activity).clickMenuItem(R.id.check_device))
             assertEquals("verdict: PASS", awaitCheckLine())
             assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).contains("ПРОЙДЕНО"))
-            assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).any { "Випадок" in it })
+            assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).any { "PASS  Повершинно: " in it })
             assertEquals(
                 "Збережено в Documents/Lab4_GLES: device-check-1.png і device-check-1.json",
                 ShadowToast.getTextOfLatestToast()
@@ -108,8 +108,9 @@ class DeviceCheckActionTest {
             assertFalse(activity.deviceCheck!!.running)
             val shown = texts(activity.deviceCheck!!.dialog!!.window!!.decorView)
             val verdict = shown.indexOf("FAIL")
-            val table = shown.indexOfFirst { it.startsWith("Device check: FAIL") && "Mali-G710" in it }
+            val table = shown.indexOf("Device check: FAIL")
             assertTrue("the verdict first, then the table: $shown", verdict in 0 until table)
+            assertTrue("the device's GPU in the table: $shown", "GPU: Mali-G710 (ARM)" in shown)
             assertEquals(listOf("device-check-1.json", "device-check-1.png"), names())
             val json = JSONObject(store.rows.values.first().file.readText())
             assertEquals("FAIL", json.getString("verdict"))

@@ -3,8 +3,8 @@ package ua.lab4.gles.engine.check
 import java.util.Locale
 
 /**
- * A [DeviceCheckResult] as rows of text ([CheckWords] in the front end's language): the verdict first, the device,
- * the tolerance; one row per case, its verdict first; the frame costs; the times. Each row is one sentence that
+ * A [DeviceCheckResult] as rows of text ([CheckWords] in the front end's language): the verdict first, the tolerance,
+ * one row per case, its verdict first (on a phone's first screenful); then the device, the frame costs, the times. Each row is one sentence that
  * labels its own figures, so it needs no columns: `./lab4 check` prints the rows a line each ([text]), the app's
  * result screen shows each in its own view, wrapping at any width and font size, and TalkBack reads it as one
  * sentence. An empty row separates the parts. Numbers with a decimal point in every language.
@@ -19,6 +19,10 @@ public object CheckTable {
         val rows = ArrayList<String>()
         rows += "${words.verdict}: ${r.verdict.name}"
         r.error?.let { rows += "${words.stopped}: $it" }
+        rows += words.tolerance(CheckTolerance.WITHIN, pct(CheckTolerance.MIN_SHARE), CheckTolerance.MAX)
+        rows += ""
+        for (c in r.cases) rows += words.caseRow(c, pct(c.withinShare))
+        rows += ""
         val d = r.device
         rows += "${words.device}: ${d.maker} ${d.model}".trim()
         rows += "${words.system}: ${d.system}"
@@ -30,9 +34,6 @@ public object CheckTable {
             rows += "${words.surface}: ${d.surfaceWidth}×${d.surfaceHeight}$density"
         }
         if (d.eglConfig.isNotEmpty()) rows += "EGL: ${d.eglConfig}"
-        rows += words.tolerance(CheckTolerance.WITHIN, pct(CheckTolerance.MIN_SHARE), CheckTolerance.MAX)
-        rows += ""
-        for (c in r.cases) rows += words.caseRow(c, pct(c.withinShare))
         if (r.costs.isNotEmpty()) {
             rows += ""
             rows += words.frameCost("${r.costs[0].width}×${r.costs[0].height}")
