@@ -160,6 +160,7 @@ class DeviceCheckActionTest {
             val session = FakeSession(steps = 100_000)
             install(activity, session)
             activity.deviceCheck!!.start()
+            awaitFirstStep(session) // else a pause before the GL thread's first step finds no session to stop
             c.pause()
             assertEquals("verdict: ERROR the app was paused", awaitCheckLine())
             activity.glView!!.onGlThread { }
@@ -212,4 +213,14 @@ internal fun texts(view: android.view.View): List<String> = when (view) {
     is TextView -> listOf(view.text.toString())
     is android.view.ViewGroup -> (0 until view.childCount).flatMap { texts(view.getChildAt(it)) }
     else -> emptyList()
+}
+
+/** Runs the main looper until [session] has run a step on the GL thread; fails after 20 s. */
+private fun awaitFirstStep(session: FakeSession) {
+    val end = System.nanoTime() + 20_000_000_000L
+    while (session.stepped == 0) {
+        shadowOf(android.os.Looper.getMainLooper()).idle()
+        check(System.nanoTime() < end) { "the check's first step did not run within 20 s" }
+        Thread.sleep(1)
+    }
 }
