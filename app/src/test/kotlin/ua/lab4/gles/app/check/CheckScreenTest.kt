@@ -71,7 +71,9 @@ class CheckScreenTest {
         val bitmap = Bitmap.createBitmap(width, height, Bitmap.Config.ARGB_8888)
         Canvas(bitmap).apply { drawColor(Color.DKGRAY) }.also { decor.draw(it) }
         val dir = File("target/check-screen").apply { mkdirs() }
-        File(dir, "check-$verdict-$phone.png").outputStream().use { bitmap.compress(Bitmap.CompressFormat.PNG, 100, it) }
+        File(dir, "check-$verdict-$phone.png").outputStream().use {
+            bitmap.compress(Bitmap.CompressFormat.PNG, 100, it)
+        }
         dialog.dismiss()
         problems("$phone $verdict", decor, width, height, result.cases)
     }
@@ -97,7 +99,8 @@ class CheckScreenTest {
         if (topIn(decor, verdict) + verdict.height > height) add("$where: the verdict is below the first screenful")
         val rows = texts.filter { Regex("^(PASS|FAIL|ERROR)  ").containsMatchIn(it.text) }
         if (rows.size != cases.size) add("$where: ${rows.size} case rows, not ${cases.size}: ${rows.map { it.text }}")
-        if (rows.isNotEmpty() && topIn(decor, rows[0]) + rows[0].height > height) add("$where: no case on the first screenful")
+        val first = rows.firstOrNull()
+        if (first != null && topIn(decor, first) + first.height > height) add("$where: no case on the first screen")
         for ((row, case) in rows.zip(cases)) {
             if (!row.text.startsWith(case.verdict.name)) add("$where: '${row.text}' does not start with its verdict")
         }

@@ -26,7 +26,13 @@ public class CheckWords private constructor(
 
     /** One case as a sentence, its verdict first. */
     internal fun caseRow(c: CaseResult, share: String) = String.format(
-        caseRowText, c.verdict.name, caseName(c.case), c.samples, c.maxDelta, share, CheckTolerance.WITHIN
+        caseRowText,
+        c.verdict.name,
+        caseName(c.case),
+        c.samples,
+        c.maxDelta,
+        share,
+        CheckTolerance.WITHIN
     )
 
     internal fun frameCost(size: String) = String.format(frameCostText, size, ms)
