@@ -87,7 +87,7 @@ class DeviceCheckActionTest {
             assertTrue(shadowOf(activity).clickMenuItem(R.id.check_device))
             assertEquals("verdict: PASS", awaitCheckLine())
             assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).contains("ПРОЙДЕНО"))
-            assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).any { "Випадок" in it })
+            assertTrue(texts(activity.deviceCheck!!.dialog!!.window!!.decorView).any { "PASS  Повершинно: " in it })
             assertEquals(
                 "Збережено в Documents/Lab4_GLES: device-check-1.png і device-check-1.json",
                 ShadowToast.getTextOfLatestToast()
@@ -108,8 +108,9 @@ class DeviceCheckActionTest {
             assertFalse(activity.deviceCheck!!.running)
             val shown = texts(activity.deviceCheck!!.dialog!!.window!!.decorView)
             val verdict = shown.indexOf("FAIL")
-            val table = shown.indexOfFirst { it.startsWith("Device check: FAIL") && "Mali-G710" in it }
+            val table = shown.indexOf("Device check: FAIL")
             assertTrue("the verdict first, then the table: $shown", verdict in 0 until table)
+            assertTrue("the device's GPU in the table: $shown", "GPU: Mali-G710 (ARM)" in shown)
             assertEquals(listOf("device-check-1.json", "device-check-1.png"), names())
             val json = JSONObject(store.rows.values.first().file.readText())
             assertEquals("FAIL", json.getString("verdict"))
@@ -159,6 +160,7 @@ class DeviceCheckActionTest {
             val session = FakeSession(steps = 100_000)
             install(activity, session)
             activity.deviceCheck!!.start()
+            awaitFirstStep(session) // else a pause before the GL thread's first step finds no session to stop
             c.pause()
             assertEquals("verdict: ERROR the app was paused", awaitCheckLine())
             activity.glView!!.onGlThread { }
@@ -211,4 +213,14 @@ internal fun texts(view: android.view.View): List<String> = when (view) {
     is TextView -> listOf(view.text.toString())
     is android.view.ViewGroup -> (0 until view.childCount).flatMap { texts(view.getChildAt(it)) }
     else -> emptyList()
+}
+
+/** Runs the main looper until [session] has run a step on the GL thread; fails after 20 s. */
+private fun awaitFirstStep(session: FakeSession) {
+    val end = System.nanoTime() + 20_000_000_000L
+    while (session.stepped == 0) {
+        shadowOf(android.os.Looper.getMainLooper()).idle()
+        check(System.nanoTime() < end) { "the check's first step did not run within 20 s" }
+        Thread.sleep(1)
+    }
 }
