@@ -63,8 +63,8 @@ package_apk() {
   [ "$name" = release ] && resources=$OUT_DIR/resources-release.ap_
   cp "$resources" "$work-unaligned.apk"
   touch -t 198001010000 "$dex"/classes*.dex  # fixed timestamps: the same sources give the same APK bytes
-  (cd "$dex" && zip -X -q "$work-unaligned.apk" classes*.dex)
-  (cd "$OUT_DIR/javares" && zip -X -q -r "$work-unaligned.apk" .)
+  (cd "$dex" && zip -9 -X -q "$work-unaligned.apk" classes*.dex)
+  (cd "$OUT_DIR/javares" && zip -9 -X -q -r "$work-unaligned.apk" .)
   zipalign -f -p 4 "$work-unaligned.apk" "$work-aligned.apk"
   local ks=$HOME/.android/debug.keystore alias=androiddebugkey sp=android kp=android
   if [ "$name" = release ] && [ -n "${LAB4_KEYSTORE:-}" ]; then

@@ -22,3 +22,8 @@
   public static void checkNotNullExpressionValue(...);
   public static void checkExpressionValueIsNotNull(...);
 }
+# The release build is never debuggable (no android:debuggable in its manifest, in Maven's build as in AGP's), so the
+# checking GL (CheckedGl, each call followed by glGetError) is dead code there: R8 drops it.
+-assumevalues class ua.lab4.gles.app.gl.GlStartup {
+  public static boolean debuggable(android.content.Context) return false;
+}

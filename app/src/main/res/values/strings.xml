@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="utf-8"?>
-<resources xmlns:tools="http://schemas.android.com/tools">
+<resources>
     <string name="app_name" translatable="false">Lab4_GLES</string>
     <!-- The assignment names the four menu items literally, and a teacher checks them against it: the same in
          every language (so not translated; the menu's other items and every hint are). -->
@@ -56,18 +56,18 @@
     <string name="shot_saved">Saved to %1$s: %2$s.png and %2$s.json</string>
     <string name="shot_failed">Shot not saved: %1$s</string>
     <string name="shot_needs_storage">Shot not saved: on Android 9 it needs permission to write to the phone storage.</string>
-    <!-- The lighting options' strings: names the engine's ModelOption declares, which OptionStrings resolves by name
-    (Lint cannot see that: tools:ignore); OptionStringsTest keeps these marked names and the declared ones equal. -->
-    <string name="model_ambient_inside" tools:ignore="UnusedResources">Ambient inside F(D)</string>
-    <string name="model_ambient_forced" tools:ignore="UnusedResources">Ambient outside F(D): several lights</string>
-    <string name="model_phong" tools:ignore="UnusedResources">Phong (R)</string>
-    <string name="model_blinn" tools:ignore="UnusedResources">Blinn-Phong (H)</string>
-    <string name="model_per_fragment" tools:ignore="UnusedResources">Per fragment</string>
-    <string name="model_per_vertex" tools:ignore="UnusedResources">Per vertex</string>
-    <string name="hint_ambient_outside" tools:ignore="UnusedResources">Ambient outside F(D): Ia·Ka is not dimmed with distance, only the light’s own terms are (the assignment’s first formula).</string>
-    <string name="hint_ambient_forced" tools:ignore="UnusedResources">Several lights: the ambient term stands outside F(D), as in the assignment’s formula for several sources.</string>
-    <string name="hint_blinn" tools:ignore="UnusedResources">Blinn-Phong: cosᵖ of the angle between N and H = normalize(L + V) instead of R and V; at the same p the highlight is wider.</string>
-    <string name="hint_per_vertex" tools:ignore="UnusedResources">Per vertex (Gouraud): the colour is computed at the vertices and interpolated; a small highlight between vertices vanishes.</string>
+    <!-- The lighting options' strings: names the engine's ModelOption declares, each a row of OptionStrings' table
+    (OptionStringsTest keeps the table and the declared names equal). -->
+    <string name="model_ambient_inside">Ambient inside F(D)</string>
+    <string name="model_ambient_forced">Ambient outside F(D): several lights</string>
+    <string name="model_phong">Phong (R)</string>
+    <string name="model_blinn">Blinn-Phong (H)</string>
+    <string name="model_per_fragment">Per fragment</string>
+    <string name="model_per_vertex">Per vertex</string>
+    <string name="hint_ambient_outside">Ambient outside F(D): Ia·Ka is not dimmed with distance, only the light’s own terms are (the assignment’s first formula).</string>
+    <string name="hint_ambient_forced">Several lights: the ambient term stands outside F(D), as in the assignment’s formula for several sources.</string>
+    <string name="hint_blinn">Blinn-Phong: cosᵖ of the angle between N and H = normalize(L + V) instead of R and V; at the same p the highlight is wider.</string>
+    <string name="hint_per_vertex">Per vertex (Gouraud): the colour is computed at the vertices and interpolated; a small highlight between vertices vanishes.</string>
     <string name="light_add">Add light</string>
     <string name="light_remove">Remove light %1$d</string>
     <string name="light_remove_none">Remove light</string>

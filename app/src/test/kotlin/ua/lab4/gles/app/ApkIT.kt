@@ -11,7 +11,8 @@ import org.junit.jupiter.params.provider.ValueSource
 /**
  * Checks the APKs Maven packaged (run by failsafe after `package`): signed, aligned, the manifest a launcher and
  * the Play Store expect, and — for the R8-shrunk release — the Activity and the renderer entry point still in the
- * dex, and the shader files still in the APK, so the release build starts.
+ * dex, the shader files still in the APK and no resource looked up by a name it no longer has, so the release build
+ * starts.
  */
 class ApkIT {
     private val dir = File(System.getProperty("lab4.apkDir") ?: "target/android")
@@ -76,6 +77,16 @@ class ApkIT {
             "Class descriptor  : 'Lua/lab4/gles/app/MainActivity;'"
         ).substringBefore("Class descriptor")
         assertTrue(activity.contains("name          : 'onCreate'"), "$kind MainActivity lacks onCreate")
+    }
+
+    @org.junit.jupiter.api.Test
+    fun `the release looks up no resource by name`() {
+        // aapt2 optimize keeps no resource names in the release (resources.arsc: 0_resource_name_obfuscated), so a
+        // Resources.getIdentifier there finds nothing on the phone: every string is reached through R.
+        val dex = run("dexdump", "-d", apk("release").path)
+        assertTrue(!dex.contains("Landroid/content/res/Resources;.getIdentifier:"), "the release calls getIdentifier")
+        val names = run("aapt2", "dump", "resources", apk("release").path)
+        assertTrue(names.contains("string/0_resource_name_obfuscated"), "the release's resource names are kept:\n$names")
     }
 
     @ParameterizedTest

@@ -28,10 +28,14 @@ object GlStartup {
     }
 
     /** The engine's [Gl] on GLES32: in a debuggable build wrapped in [CheckedGl] (a GL error throws at its call). */
-    internal fun backend(context: Context): Gl {
-        val debuggable = context.applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
-        return if (debuggable) CheckedGl(AndroidGl()) else AndroidGl()
-    }
+    internal fun backend(context: Context): Gl = if (debuggable(context)) CheckedGl(AndroidGl()) else AndroidGl()
+
+    /**
+     * Whether this build is debuggable (the manifest's android:debuggable, set for the debug build only). The release
+     * build's R8 rules assume false (proguard-rules.pro), so the checking GL is not in the release APK at all.
+     */
+    @JvmStatic
+    fun debuggable(context: Context): Boolean = context.applicationInfo.flags and ApplicationInfo.FLAG_DEBUGGABLE != 0
 
     /**
      * The GL view drawing [lab] at [clock]'s time, with the [backend] and the light point sized for this screen's

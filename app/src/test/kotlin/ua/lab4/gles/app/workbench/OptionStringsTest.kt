@@ -12,10 +12,9 @@ import ua.lab4.gles.engine.lighting.ModelOption
 
 /**
  * The app's strings of the options are the engine's declarations, resolved: every resource name a [ModelOption]
- * declares resolves to the app's string of that name (Robolectric, in English and with `uk`), both strings.xml
- * files have it (read as text: Robolectric would fall back to English; in `values` each is marked
- * `tools:ignore="UnusedResources"`, since Lint cannot see a name resolved at run time, and only these are), and each
- * check box and radio group has the labels its option's values need.
+ * declares is a row of [OptionStrings]' table, the app's string of that name (Robolectric, in English and with
+ * `uk`), and the table holds nothing else; both strings.xml files have it (read as text: Robolectric would fall
+ * back to English); and each check box and radio group has the labels its option's values need.
  */
 @RunWith(RobolectricTestRunner::class)
 class OptionStringsTest {
@@ -35,6 +34,7 @@ class OptionStringsTest {
             assertTrue("$name has no text", strings.text(name).isNotBlank())
             assertEquals(name, context.resources.getResourceEntryName(strings.id(name)))
         }
+        assertEquals("the table holds only declared names", declared, OptionStrings.names)
     }
 
     @Test
@@ -43,9 +43,6 @@ class OptionStringsTest {
             val xml = File("src/main/res/$values/strings.xml").readText()
             for (name in declared) assertTrue("$values lacks $name", xml.contains("<string name=\"$name\""))
         }
-        val marked = Regex("<string name=\"([a-z_]+)\" tools:ignore=\"UnusedResources\">")
-            .findAll(File("src/main/res/values/strings.xml").readText()).map { it.groupValues[1] }.toSet()
-        assertEquals("the strings marked as resolved by name are the declared ones", declared, marked)
     }
 
     @Test

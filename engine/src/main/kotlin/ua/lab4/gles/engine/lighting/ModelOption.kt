@@ -4,11 +4,11 @@ package ua.lab4.gles.engine.lighting
  * One option of the lighting model past its terms, declared once with what every front end needs: its values
  * (each a [ShaderOption] naming its `#define`; the assignment's choice first, with none; its enum is in
  * ShaderOption.kt), `shots`' flag `--<id>`, words, help and JSON key, the preview's key, the bench's label, the app's
- * switch (labels and hint lines as resource NAMES, which the app resolves by name), its part of the formula
+ * switch (labels and hint lines as resource NAMES, rows of the app's OptionStrings table), its part of the formula
  * ([notes]) and the rule of when it matters ([drawn]). The workbench, the preview, shots, bench, the saved state,
  * the hint and the report iterate [ALL]; adding an option is its declaration here, its enum in ShaderOption.kt, a
- * `#ifdef` in lighting.glsl, its case in [LightingModel], its strings in both strings.xml, and [LightingFormula]
- * only if it reshapes the sum (docs/ARCHITECTURE.md, "Adding a lighting option").
+ * `#ifdef` in lighting.glsl, its case in [LightingModel], its strings in both strings.xml and the app's
+ * OptionStrings, and [LightingFormula] only if it reshapes the sum (docs/ARCHITECTURE.md, "Adding a lighting option").
  */
 public class ModelOption<T : ShaderOption> private constructor(
     /** The stable id: `shots --<id>`, the saved state's key, the app's key for its strings. */

@@ -78,28 +78,33 @@ public object LabSnapshotCodec {
      * (non-finite values, which no saved state holds, become 0), one entry a line.
      */
     public fun json(snapshot: LabSnapshot): String {
-        val lines = mutableListOf<String>()
-        write(
-            snapshot,
-            object : Sink {
-                override fun putString(key: String, value: String) {
-                    lines += "\"$key\": \"$value\""
-                }
+        val out = StringBuilder("{")
+        write(snapshot, JsonSink(out))
+        return out.append("\n}").toString()
+    }
 
-                override fun putFloat(key: String, value: Float) {
-                    lines += "\"$key\": " + number(value)
-                }
+    /** [json]'s sink: each entry on its own line, two spaces in, a comma before all but the first. */
+    private class JsonSink(private val out: StringBuilder) : Sink {
+        private fun key(key: String): StringBuilder =
+            out.append(if (out.length > 1) ",\n  \"" else "\n  \"").append(key).append("\": ")
 
-                override fun putFloats(key: String, value: FloatArray) {
-                    lines += "\"$key\": [" + value.joinToString(", ") { number(it) } + "]"
-                }
+        override fun putString(key: String, value: String) {
+            key(key).append('"').append(value).append('"')
+        }
 
-                override fun putBoolean(key: String, value: Boolean) {
-                    lines += "\"$key\": $value"
-                }
-            }
-        )
-        return lines.joinToString(",\n", "{\n", "\n}") { "  $it" }
+        override fun putFloat(key: String, value: Float) {
+            key(key).append(number(value))
+        }
+
+        override fun putFloats(key: String, value: FloatArray) {
+            val o = key(key).append('[')
+            value.forEachIndexed { i, x -> o.append(if (i == 0) "" else ", ").append(number(x)) }
+            o.append(']')
+        }
+
+        override fun putBoolean(key: String, value: Boolean) {
+            key(key).append(value)
+        }
     }
 
     private fun number(x: Float): String = if (x.isFinite()) x.toString().lowercase(Locale.ROOT) else "0.0"

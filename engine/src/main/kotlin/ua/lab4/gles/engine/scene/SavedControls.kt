@@ -30,14 +30,14 @@ internal object SavedControls {
     /** Writes [c]'s entries, each key [prefix] + its name, in [FIELDS]' order, then [ModelOption.ALL]'s. */
     fun write(c: LightingControls, prefix: String, sink: LabSnapshotCodec.Sink) {
         val k = floatArrayOf(c.ka, c.kd, c.ks, c.shininess, c.kq, c.intensity)
-        COEFFICIENTS.forEachIndexed { i, name -> sink.putFloat(prefix + name, k[i]) }
+        for (i in k.indices) sink.putFloat(prefix + COEFFICIENTS[i], k[i])
         val on = booleanArrayOf(c.ambientOn, c.diffuseOn, c.specularOn, c.attenuationOn)
-        SWITCHES.forEachIndexed { i, name -> sink.putBoolean(prefix + name, on[i]) }
+        for (i in on.indices) sink.putBoolean(prefix + SWITCHES[i], on[i])
         sink.putFloats(prefix + LIGHT_COLOR, c.lightColor.floats())
         c.surfaceColor?.let { sink.putFloats(prefix + SURFACE_COLOR, it.floats()) }
         sink.putBoolean(prefix + AMBIENT_FOLLOWS, c.ambientFollowsLight)
-        ModelOption.ALL.forEachIndexed { i, option ->
-            sink.putString(prefix + option.id, option.words[option.values.indexOf(c.options.values[i])])
+        for (option in ModelOption.ALL) {
+            sink.putString(prefix + option.id, option.words[option.values.indexOf(c.options[option])])
         }
     }
 
@@ -54,8 +54,8 @@ internal object SavedControls {
      * [LightingControls]' ranges, a colour is not three floats or an option's word is not one of its words.
      */
     fun read(source: LabSnapshotCodec.Source, prefix: String): LightingControls? {
-        val k = COEFFICIENTS.map { source.float(prefix + it) ?: return null }
-        val on = SWITCHES.map { source.boolean(prefix + it) ?: return null }
+        val k = FloatArray(COEFFICIENTS.size) { source.float(prefix + COEFFICIENTS[it]) ?: return null }
+        val on = BooleanArray(SWITCHES.size) { source.boolean(prefix + SWITCHES[it]) ?: return null }
         val light = color(source.floats(prefix + LIGHT_COLOR)) ?: return null
         val surface = source.floats(prefix + SURFACE_COLOR)?.let { color(it) ?: return null }
         val follows = source.boolean(prefix + AMBIENT_FOLLOWS) ?: return null
