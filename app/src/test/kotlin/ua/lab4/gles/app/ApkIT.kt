@@ -86,7 +86,8 @@ class ApkIT {
         val dex = run("dexdump", "-d", apk("release").path)
         assertTrue(!dex.contains("Landroid/content/res/Resources;.getIdentifier:"), "the release calls getIdentifier")
         val names = run("aapt2", "dump", "resources", apk("release").path)
-        assertTrue(names.contains("string/0_resource_name_obfuscated"), "the release's resource names are kept:\n$names")
+        val obfuscated = names.contains("string/0_resource_name_obfuscated")
+        assertTrue(obfuscated, "the release's resource names are kept (then update this test):\n$names")
     }
 
     @ParameterizedTest

@@ -114,7 +114,6 @@ public data class LightingControls(
             )
         }
 
-
         /** Whether [x] is a colour channel the controls take: a number 0-1. */
         public fun isChannel(x: Float): Boolean = x.isFinite() && x in 0f..1f
 
