@@ -31,8 +31,9 @@ class ModelOptions {
         .type(String::class.java)
         .setter(
             object : ISetter {
+                // picocli also sets each option's initial value, null (not given), e.g. before it reports an error.
                 override fun <T : Any?> set(value: T): T? {
-                    given[o.id] = value as String
+                    if (value == null) given.remove(o.id) else given[o.id] = value as String
                     return null
                 }
             }
