@@ -1,6 +1,7 @@
 package ua.lab4.gles.engine.check
 
 import java.util.Locale
+import ua.lab4.gles.engine.scene.JsonText
 
 /**
  * The one JSON of a [DeviceCheckResult] (`device-check-<n>.json`, written by the app and by `./lab4 check`, read by
@@ -47,23 +48,7 @@ internal object CheckJson {
     private fun num(x: Double, decimals: Int): String =
         if (x.isFinite()) String.format(Locale.ROOT, "%.${decimals}f", x) else "null"
 
-    /** [s] as a JSON string (quotes, backslashes and control characters escaped); null as null. */
-    fun str(s: String?): String = if (s == null) {
-        "null"
-    } else {
-        buildString {
-            append('"')
-            for (ch in s) {
-                when {
-                    ch == '"' || ch == '\\' -> append('\\').append(ch)
-                    ch == '\n' -> append("\\n")
-                    ch < ' ' -> append(String.format(Locale.ROOT, "\\u%04x", ch.code))
-                    else -> append(ch)
-                }
-            }
-            append('"')
-        }
-    }
+    private fun str(s: String?): String = JsonText.quoted(s)
 
     /**
      * Writes pretty JSON as it goes: each value on its own line at its depth, a comma before every value but a

@@ -1,6 +1,5 @@
 package ua.lab4.gles.engine.scene
 
-import java.util.Locale
 import ua.lab4.gles.engine.lighting.LightingControls
 
 /**
@@ -89,7 +88,7 @@ public object LabSnapshotCodec {
             out.append(if (out.length > 1) ",\n  \"" else "\n  \"").append(key).append("\": ")
 
         override fun putString(key: String, value: String) {
-            key(key).append('"').append(value).append('"')
+            key(key).append(JsonText.quoted(value))
         }
 
         override fun putFloat(key: String, value: Float) {
@@ -107,5 +106,5 @@ public object LabSnapshotCodec {
         }
     }
 
-    private fun number(x: Float): String = if (x.isFinite()) x.toString().lowercase(Locale.ROOT) else "0.0"
+    private fun number(x: Float): String = JsonText.number(x)
 }

@@ -51,13 +51,13 @@ public data class ScreenRecord(
         val entries = listOf(
             "mode" to "\"${mode.name}\"",
             "orientation" to "\"${if (landscape) "landscape" else "portrait"}\"",
-            "language" to "\"${escaped(language)}\"",
+            "language" to JsonText.quoted(language),
             "device" to "[$deviceWidth, $deviceHeight]",
             "density" to number(density),
             "statusBarInset" to "$statusBarInset",
             "navigationBarInset" to "$navigationBarInset",
             "navigationBarSide" to "\"${if (navigationRight) "right" else "bottom"}\"",
-            "systemBars" to "\"${escaped(systemBars)}\"",
+            "systemBars" to JsonText.quoted(systemBars),
             "glRect" to glRect.json(),
             "hintRect" to hintRect.json(),
             "toolbarRect" to toolbarRect.json(),
@@ -71,8 +71,5 @@ public data class ScreenRecord(
         return entries.joinToString(",\n", "{\n", "\n}\n") { (key, value) -> "  \"$key\": $value" }
     }
 
-    /** As Kotlin prints it; a non-finite value, which JSON cannot hold, as 0. */
-    private fun number(x: Float): String = if (x.isFinite()) "$x" else "0.0"
-
-    private fun escaped(text: String): String = text.replace("\\", "\\\\").replace("\"", "\\\"")
+    private fun number(x: Float): String = JsonText.number(x)
 }
